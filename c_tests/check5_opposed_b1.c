@@ -1,0 +1,19 @@
+/* Memo check 5 (section 4.5): s = -sHatBdyCmd with sHatBdyCmd = b1, so eHat180_B = sc x b2 = (0,0,1) (eq. 9). */
+#include "memo_check.h"
+
+int main(int argc, char **argv) {
+    SunSafePointConfig config;
+    AttGuidMsgPayload want;
+    double s[3], omega_BN_B[3];
+    nominal_config(&config);
+    memcpy(s, NOMINAL_SUN, sizeof s);
+    memcpy(omega_BN_B, NOMINAL_OMEGA_BN_B, sizeof omega_BN_B);
+    memset(&want, 0, sizeof want);
+    memcpy(want.omega_BR_B, omega_BN_B, sizeof want.omega_BR_B);
+
+    config.sHatBdyCmd[0] = 1.0;
+    config.sHatBdyCmd[2] = 0.0;
+    s[0] = -1.0;
+    want.sigma_BR[2] = 1.0; /* tan(180 deg / 4) = 1 */
+    return argc == 2 && run_check(argv[1], &config, s, omega_BN_B, &want) == 0 ? 0 : 1;
+}

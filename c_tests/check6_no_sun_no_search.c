@@ -1,0 +1,17 @@
+/* No sun heading and no search rate: sigma = 0, omega_RN_B = 0, omega_BR_B = omega_BN_B. */
+#include "memo_check.h"
+
+int main(int argc, char **argv) {
+    SunSafePointConfig config;
+    AttGuidMsgPayload want;
+    double s[3], omega_BN_B[3];
+    nominal_config(&config);
+    memcpy(s, NOMINAL_SUN, sizeof s);
+    memcpy(omega_BN_B, NOMINAL_OMEGA_BN_B, sizeof omega_BN_B);
+    memset(&want, 0, sizeof want);
+    memcpy(want.omega_BR_B, omega_BN_B, sizeof want.omega_BR_B);
+
+    memset(config.omega_RN_B, 0, sizeof config.omega_RN_B);
+    s[0] = 0.0; /* zero-length sun heading: not available */
+    return argc == 2 && run_check(argv[1], &config, s, omega_BN_B, &want) == 0 ? 0 : 1;
+}

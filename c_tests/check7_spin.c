@@ -1,0 +1,20 @@
+/* Spin about the sun heading (eq. 4): omega_RN_B = s/|s| * sunAxisSpinRate, omega_BR_B = omega_BN_B - omega_RN_B. */
+#include "memo_check.h"
+
+int main(int argc, char **argv) {
+    SunSafePointConfig config;
+    AttGuidMsgPayload want;
+    double s[3], omega_BN_B[3];
+    nominal_config(&config);
+    memcpy(s, NOMINAL_SUN, sizeof s);
+    memcpy(omega_BN_B, NOMINAL_OMEGA_BN_B, sizeof omega_BN_B);
+    memset(&want, 0, sizeof want);
+    memcpy(want.omega_BR_B, omega_BN_B, sizeof want.omega_BR_B);
+
+    config.sunAxisSpinRate = 0.1;
+    s[0] = 3.0; /* |s| = 3: the spin axis is the unit heading (1,0,0) */
+    want.sigma_BR[1] = -tan(MEMO_PI / 8.0);
+    want.omega_RN_B[0] = 0.1;
+    want.omega_BR_B[0] = omega_BN_B[0] - 0.1;
+    return argc == 2 && run_check(argv[1], &config, s, omega_BN_B, &want) == 0 ? 0 : 1;
+}

@@ -1,0 +1,134 @@
+/* Shared by the memo checks: the memo's nominal inputs (section 5), its equations evaluated
+ * independently of the library, and the Table 2 tolerance comparison.
+ * Each check program takes one argument, "imu" or "nav", choosing the update entry point. */
+#ifndef MEMO_CHECK_H
+#define MEMO_CHECK_H
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "sunsafepoint.h"
+
+#define TOLERANCE 1e-12 /* memo Table 2, absolute per component */
+#define MEMO_PI 3.14159265358979323846
+
+static const double NOMINAL_SHAT_BDY_CMD[3] = {0.0, 0.0, 1.0};
+static const double NOMINAL_SUN[3] = {1.0, 0.0, 0.0};
+static const double NOMINAL_OMEGA_BN_B[3] = {0.01, 0.50, -0.20};
+static const double NOMINAL_SEARCH_RATE[3] = {0.0, 0.0, 0.1};
+static const double NOMINAL_SMALL_ANGLE = 0.01 * MEMO_PI / 180.0;
+
+static void nominal_config(SunSafePointConfig *config) {
+    memset(config, 0, sizeof *config);
+    memcpy(config->sHatBdyCmd, NOMINAL_SHAT_BDY_CMD, sizeof config->sHatBdyCmd);
+    memcpy(config->omega_RN_B, NOMINAL_SEARCH_RATE, sizeof config->omega_RN_B);
+    config->smallAngle = NOMINAL_SMALL_ANGLE;
+    config->minUnitMag = 0.1;
+}
+
+static double dot3(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+static double norm3(const double a[3]) { return sqrt(dot3(a, a)); }
+static void cross3(const double a[3], const double b[3], double out[3]) {
+    out[0] = a[1] * b[2] - a[2] * b[1];
+    out[1] = a[2] * b[0] - a[0] * b[2];
+    out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+/* Memo eqs. (8)-(9): the 180-degree eigen-axis of a unit commanded axis. */
+static void memo_ehat180(const double sc[3], double out[3]) {
+    static const double b1[3] = {1.0, 0.0, 0.0}, b2[3] = {0.0, 1.0, 0.0};
+    double n;
+    int i;
+    cross3(sc, b1, out);
+    if (norm3(out) < 0.1) cross3(sc, b2, out);
+    n = norm3(out);
+    for (i = 0; i < 3; i++) out[i] /= n;
+}
+
+/* Memo section 1.2 for a config as set (before reset): the expected guidance message. */
+static AttGuidMsgPayload memo_expected(const SunSafePointConfig *config, const double s[3], const double omega_BN_B[3]) {
+    AttGuidMsgPayload out;
+    double sc[3], ehat[3];
+    double scn = norm3(config->sHatBdyCmd), sn = norm3(s);
+    int i;
+    memset(&out, 0, sizeof out);
+    for (i = 0; i < 3; i++) sc[i] = config->sHatBdyCmd[i] / scn;
+    if (sn > config->minUnitMag) {
+        double phi = acos(fmin(1.0, fmax(-1.0, dot3(s, sc) / sn))); /* eq. (2) */
+        if (phi >= config->smallAngle) {
+            if (MEMO_PI - phi < config->smallAngle) {
+                memo_ehat180(sc, ehat); /* section 1.2.3 */
+            } else {
+                double en;
+                cross3(s, sc, ehat); /* eq. (1) */
+                en = norm3(ehat);
+                for (i = 0; i < 3; i++) ehat[i] /= en;
+            }
+            for (i = 0; i < 3; i++) out.sigma_BR[i] = tan(phi / 4.0) * ehat[i]; /* eq. (3) */
+        }
+        for (i = 0; i < 3; i++) out.omega_RN_B[i] = s[i] / sn * config->sunAxisSpinRate; /* eq. (4) */
+    } else {
+        for (i = 0; i < 3; i++) out.omega_RN_B[i] = config->omega_RN_B[i]; /* section 1.2.2 */
+    }
+    for (i = 0; i < 3; i++) out.omega_BR_B[i] = omega_BN_B[i] - out.omega_RN_B[i]; /* eqs. (5), (7) */
+    return out; /* domega_RN_B = 0, eq. (6) */
+}
+
+static int expect_vector(const char *name, const double got[3], const double want[3]) {
+    int i, failures = 0;
+    for (i = 0; i < 3; i++) {
+        if (!(fabs(got[i] - want[i]) <= TOLERANCE)) {
+            fprintf(stderr, "FAIL %s[%d]: got %.17g, want %.17g\n", name, i, got[i], want[i]);
+            failures++;
+        }
+    }
+    return failures;
+}
+
+/* Resets, updates through the entry point named by `wiring` ("imu" or "nav"), and compares
+ * the guidance message with `want` (and with the memo's equations). Returns the failures. */
+static int run_check(const char *wiring, SunSafePointConfig *config, const double s[3], const double omega_BN_B[3],
+                     const AttGuidMsgPayload *want) {
+    NavAttMsgPayload sun, nav;
+    IMUSensorBodyMsgPayload imu;
+    AttGuidMsgPayload got, memo = memo_expected(config, s, omega_BN_B);
+    int32_t status;
+    int failures = 0;
+    memset(&sun, 0, sizeof sun);
+    memset(&nav, 0, sizeof nav);
+    memset(&imu, 0, sizeof imu);
+    memset(&got, 0, sizeof got);
+    memcpy(sun.vehSunPntBdy, s, sizeof sun.vehSunPntBdy);
+    memcpy(imu.AngVelBody, omega_BN_B, sizeof imu.AngVelBody);
+    memcpy(nav.omega_BN_B, omega_BN_B, sizeof nav.omega_BN_B);
+
+    status = SunSafePoint_reset(config, 0);
+    if (status != SUNSAFEPOINT_STATUS_OK) {
+        fprintf(stderr, "FAIL reset returned %d\n", (int)status);
+        return 1;
+    }
+    if (strcmp(wiring, "imu") == 0) {
+        status = SunSafePoint_update(config, 0, &sun, &imu, &got);
+    } else if (strcmp(wiring, "nav") == 0) {
+        status = SunSafePoint_updateNav(config, 0, &sun, &nav, &got);
+    } else {
+        fprintf(stderr, "usage: <check> imu|nav\n");
+        return 1;
+    }
+    if (status != SUNSAFEPOINT_STATUS_OK) {
+        fprintf(stderr, "FAIL update returned %d\n", (int)status);
+        return 1;
+    }
+    failures += expect_vector("sigma_BR", got.sigma_BR, want->sigma_BR);
+    failures += expect_vector("omega_BR_B", got.omega_BR_B, want->omega_BR_B);
+    failures += expect_vector("omega_RN_B", got.omega_RN_B, want->omega_RN_B);
+    failures += expect_vector("domega_RN_B", got.domega_RN_B, want->domega_RN_B);
+    failures += expect_vector("sigma_BR (memo equations)", got.sigma_BR, memo.sigma_BR);
+    failures += expect_vector("omega_BR_B (memo equations)", got.omega_BR_B, memo.omega_BR_B);
+    failures += expect_vector("omega_RN_B (memo equations)", got.omega_RN_B, memo.omega_RN_B);
+    printf("%s: %s\n", wiring, failures == 0 ? "PASSED" : "FAILED");
+    return failures;
+}
+
+#endif /* MEMO_CHECK_H */

@@ -1,0 +1,128 @@
+//! The safe Rust API: a sun-safe-point module built from validated parameters.
+
+#![allow(non_snake_case)]
+
+use crate::guidance::{self, Guidance, Module, Parameters, ResetError, UpdateError};
+use nalgebra::Vector3;
+
+/// A sun-safe-point guidance module, as flight code holds one: built from parameters that
+/// passed [`guidance::reset`], updated once per control cycle.
+///
+/// ```
+/// use nalgebra::Vector3;
+/// use sunsafepoint::{Parameters, SunSafePoint};
+///
+/// let mut module = SunSafePoint::new(Parameters::new(Vector3::z()))?;
+/// // Sun along +b1, spacecraft at rest: a 90° error about -b2.
+/// let guidance = module.update(&Vector3::x(), &Vector3::zeros())?;
+/// assert!((guidance.sigma_BR - Vector3::new(0.0, -(2f64.sqrt() - 1.0), 0.0)).amax() < 1e-15);
+/// assert_eq!(module.sunAngleErr(), std::f64::consts::FRAC_PI_2);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SunSafePoint {
+    module: Module,
+    sunAngleErr: f64,
+    sunMnvrVec: Vector3<f64>,
+}
+
+impl SunSafePoint {
+    /// Validates `parameters` and derives the module state, as `SunSafePoint_reset` does.
+    ///
+    /// ```
+    /// use nalgebra::Vector3;
+    /// use sunsafepoint::{Parameters, ResetError, SunSafePoint};
+    ///
+    /// let too_short = Parameters::new(Vector3::new(0.0, 0.0, 0.05));
+    /// assert_eq!(SunSafePoint::new(too_short), Err(ResetError::CommandedAxis));
+    /// ```
+    pub fn new(parameters: Parameters) -> Result<Self, ResetError> {
+        Ok(SunSafePoint {
+            module: guidance::reset(&parameters)?,
+            sunAngleErr: 0.0,
+            sunMnvrVec: Vector3::zeros(),
+        })
+    }
+
+    /// One guidance update from the sun heading `sun` (any finite norm) and the body rate
+    /// `omega_BN_B` [rad/s], both in body-frame components. On an error the module's
+    /// telemetry is left unchanged.
+    ///
+    /// ```
+    /// use nalgebra::Vector3;
+    /// use sunsafepoint::{Parameters, SunSafePoint, UpdateError};
+    ///
+    /// let mut module = SunSafePoint::new(Parameters::new(Vector3::z()))?;
+    /// let nan = Vector3::new(f64::NAN, 0.0, 0.0);
+    /// assert_eq!(module.update(&nan, &Vector3::zeros()), Err(UpdateError::SunVector));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn update(&mut self, sun: &Vector3<f64>, omega_BN_B: &Vector3<f64>) -> Result<Guidance, UpdateError> {
+        let update = guidance::update(&self.module, sun, omega_BN_B)?;
+        if let Some(angle) = update.sunAngleErr {
+            self.sunAngleErr = angle;
+        }
+        if let Some(axis) = update.sunMnvrVec {
+            self.sunMnvrVec = axis;
+        }
+        Ok(update.guidance)
+    }
+
+    /// The parameters in use, with `sHatBdyCmd` normalised.
+    pub fn parameters(&self) -> &Parameters {
+        &self.module.parameters
+    }
+
+    /// [-] The unit eigen-axis used when the sun is opposite the commanded axis (eqs. 8-9).
+    pub fn eHat180_B(&self) -> Vector3<f64> {
+        self.module.eHat180_B
+    }
+
+    /// [rad] Angle between the sun heading and the commanded axis at the last update that
+    /// had a sun heading (0 before any).
+    pub fn sunAngleErr(&self) -> f64 {
+        self.sunAngleErr
+    }
+
+    /// [-] Unit eigen-axis of the last commanded attitude correction (zero before any).
+    pub fn sunMnvrVec(&self) -> Vector3<f64> {
+        self.sunMnvrVec
+    }
+}
+
+impl Parameters {
+    /// Parameters for the commanded axis `sHatBdyCmd`, everything else at Basilisk's
+    /// defaults (zero).
+    pub fn new(sHatBdyCmd: Vector3<f64>) -> Self {
+        Parameters {
+            sHatBdyCmd,
+            minUnitMag: 0.0,
+            smallAngle: 0.0,
+            omega_RN_B: Vector3::zeros(),
+            sunAxisSpinRate: 0.0,
+        }
+    }
+}
+
+impl core::fmt::Display for ResetError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(match self {
+            ResetError::CommandedAxis => "sHatBdyCmd is non-finite or shorter than 0.1",
+            ResetError::Parameter => "a parameter is non-finite, or a threshold is negative",
+        })
+    }
+}
+
+impl std::error::Error for ResetError {}
+
+impl core::fmt::Display for UpdateError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.write_str(match self {
+            UpdateError::SunVector => "the sun heading has a NaN or infinite component",
+            UpdateError::BodyRate => "the body rate has a NaN or infinite component",
+            UpdateError::Output => "the guidance would not be finite",
+        })
+    }
+}
+
+impl std::error::Error for UpdateError {}

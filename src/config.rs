@@ -1,0 +1,72 @@
+//! `SunSafePointConfig`: the C-visible module configuration and state, and its conversion
+//! to and from the core's [`Parameters`] and [`Module`].
+
+#![allow(non_snake_case)]
+
+use crate::guidance::{Module, Parameters, Update};
+use nalgebra::Vector3;
+
+/// Value of `SunSafePointConfig::resetState` after a successful `SunSafePoint_reset`.
+/// Any other value (zero after `= {0}`, or what a failed reset leaves) means "not reset".
+pub const SUNSAFEPOINT_RESET_DONE: u32 = 0x5353_5052;
+
+/// Module configuration and state, one per module instance (Basilisk `sunSafePointConfig`).
+///
+/// A zero-initialised struct (`SunSafePointConfig c = {0};`) holds Basilisk's defaults: set
+/// `sHatBdyCmd` (and any other parameter), then call `SunSafePoint_reset`. All vectors are in
+/// body-frame (B) components.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct SunSafePointConfig {
+    /// [-] REQUIRED. Commanded body axis to point at the sun. Any norm >= 0.1; reset
+    /// normalises it in place.
+    pub sHatBdyCmd: [f64; 3],
+    /// [-] The sun heading is used only when its norm is strictly greater. Default 0.
+    pub minUnitMag: f64,
+    /// [rad] Angle within which the sun heading counts as aligned with, or opposed to,
+    /// `sHatBdyCmd`. Default 0.
+    pub smallAngle: f64,
+    /// [rad/s] Body-frame search rate commanded while no sun heading is available. Default 0.
+    pub omega_RN_B: [f64; 3],
+    /// [rad/s] Spin rate about the sun heading while it is available. Default 0 (come to rest).
+    pub sunAxisSpinRate: f64,
+    /// [-] State: unit eigen-axis for the sun opposite `sHatBdyCmd`, set by reset.
+    pub eHat180_B: [f64; 3],
+    /// [rad] Telemetry: angle between the sun heading and `sHatBdyCmd` at the last update
+    /// that had a sun heading.
+    pub sunAngleErr: f64,
+    /// [-] Telemetry: unit eigen-axis of the last commanded attitude correction.
+    pub sunMnvrVec: [f64; 3],
+    /// State owned by the module: `SUNSAFEPOINT_RESET_DONE` after a successful reset.
+    pub resetState: u32,
+}
+
+impl SunSafePointConfig {
+    /// The user-set parameters as the core sees them.
+    pub(crate) fn parameters(&self) -> Parameters {
+        Parameters {
+            sHatBdyCmd: Vector3::from(self.sHatBdyCmd),
+            minUnitMag: self.minUnitMag,
+            smallAngle: self.smallAngle,
+            omega_RN_B: Vector3::from(self.omega_RN_B),
+            sunAxisSpinRate: self.sunAxisSpinRate,
+        }
+    }
+
+    /// Stores what a successful reset derived.
+    pub(crate) fn store_reset(&mut self, module: &Module) {
+        self.sHatBdyCmd = module.parameters.sHatBdyCmd.into();
+        self.eHat180_B = module.eHat180_B.into();
+        self.resetState = SUNSAFEPOINT_RESET_DONE;
+    }
+
+    /// Stores the telemetry an update defined; the rest keeps its previous value.
+    pub(crate) fn store_telemetry(&mut self, update: &Update) {
+        if let Some(angle) = update.sunAngleErr {
+            self.sunAngleErr = angle;
+        }
+        if let Some(axis) = update.sunMnvrVec {
+            self.sunMnvrVec = axis.into();
+        }
+    }
+}

@@ -1,0 +1,53 @@
+//! # sunsafepoint
+//!
+//! Sun-safe-pointing attitude guidance: Basilisk's `sunSafePoint` module (technical memo
+//! "Basilisk-sunSafePoint", rev 1.3) as a Rust library with a C ABI.
+//!
+//! Given a sun heading `s` in body axes (any norm) and the body rate ω_B/N, it outputs the
+//! attitude guidance message that aligns the commanded body axis ŝc with the sun: the MRP
+//! attitude error σ_B/R, the rate error ω_B/R, and the reference rate and acceleration.
+//! Without a usable sun heading it commands a body-fixed search rate instead.
+//!
+//! - [`guidance`]: the memo's equations, safe Rust over `nalgebra::Vector3`.
+//! - [`messages`], [`config`]: Basilisk's payload structs and the module config, `#[repr(C)]`.
+//! - [`SunSafePoint`]: the safe Rust API over the same core.
+//! - [`ffi`]: `SunSafePoint_reset`, `SunSafePoint_update`, `SunSafePoint_updateNav`.
+//!
+//! ## From C
+//! ```c
+//! #include "sunsafepoint.h"
+//! SunSafePointConfig config = {0};             /* Basilisk's defaults */
+//! config.sHatBdyCmd[2] = 1.0;                  /* point +b3 at the sun */
+//! if (SunSafePoint_reset(&config, 0) != SUNSAFEPOINT_STATUS_OK) { /* fault */ }
+//! NavAttMsgPayload sun = {0};  sun.vehSunPntBdy[0] = 1.0;
+//! IMUSensorBodyMsgPayload imu = {0};
+//! AttGuidMsgPayload guidance;
+//! int32_t status = SunSafePoint_update(&config, 0, &sun, &imu, &guidance);
+//! ```
+//!
+//! ## From Rust
+//! ```
+//! use nalgebra::Vector3;
+//! use sunsafepoint::{Parameters, SunSafePoint};
+//!
+//! let mut parameters = Parameters::new(Vector3::z()); // point +b3 at the sun
+//! parameters.omega_RN_B = Vector3::new(0.0, 0.0, 0.1); // search rate without sun
+//! let mut module = SunSafePoint::new(parameters)?;
+//! let guidance = module.update(&Vector3::x(), &Vector3::new(0.01, 0.5, -0.2))?;
+//! // A 90° error about -b2: σ = tan(π/8) (0, -1, 0).
+//! assert!((guidance.sigma_BR.y + (std::f64::consts::PI / 8.0).tan()).abs() < 1e-15);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+#![deny(missing_docs)]
+
+pub mod api;
+pub mod config;
+pub mod ffi;
+pub mod guidance;
+pub mod messages;
+
+pub use api::SunSafePoint;
+pub use config::{SunSafePointConfig, SUNSAFEPOINT_RESET_DONE};
+pub use messages::{AttGuidMsgPayload, IMUSensorBodyMsgPayload, NavAttMsgPayload};
+pub use guidance::{Guidance, Parameters, ResetError, UpdateError};

@@ -1,0 +1,51 @@
+//! Basilisk's message payloads, laid out exactly as Basilisk's C headers declare them
+//! (field names, order and types), so C callers can pass Basilisk's own structs.
+
+#![allow(non_snake_case)]
+
+/// Navigation attitude message (Basilisk `NavAttMsgPayload`).
+///
+/// The module reads `vehSunPntBdy` from the sun direction message and, through
+/// `SunSafePoint_updateNav`, `omega_BN_B` from the rate message.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct NavAttMsgPayload {
+    /// [s] Time tag of the measurements.
+    pub timeTag: f64,
+    /// [-] Attitude of the body B relative to inertial N (MRPs).
+    pub sigma_BN: [f64; 3],
+    /// [rad/s] Angular velocity of B relative to N, in body-frame (B) components.
+    pub omega_BN_B: [f64; 3],
+    /// [-] Sun heading vector in body-frame (B) components; need not be normalised.
+    pub vehSunPntBdy: [f64; 3],
+}
+
+/// IMU sensor message in body axes (Basilisk `IMUSensorBodyMsgPayload`).
+///
+/// `SunSafePoint_update` reads the body rate from `AngVelBody`, as the memo wires it.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct IMUSensorBodyMsgPayload {
+    /// [m/s] Accumulated delta-V in body-frame (B) components.
+    pub DVFrameBody: [f64; 3],
+    /// [m/s^2] Apparent acceleration in body-frame (B) components.
+    pub AccelBody: [f64; 3],
+    /// [rad] Accumulated delta-angles in body-frame (B) components.
+    pub DRFrameBody: [f64; 3],
+    /// [rad/s] Angular velocity of the body relative to inertial, in body-frame (B) components.
+    pub AngVelBody: [f64; 3],
+}
+
+/// Attitude guidance message (Basilisk `AttGuidMsgPayload`): the module's output.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct AttGuidMsgPayload {
+    /// [-] Attitude tracking error of B relative to the reference R (MRPs, |sigma_BR| <= 1).
+    pub sigma_BR: [f64; 3],
+    /// [rad/s] Rate tracking error of B relative to R, in body-frame (B) components.
+    pub omega_BR_B: [f64; 3],
+    /// [rad/s] Reference rate of R relative to N, in body-frame (B) components.
+    pub omega_RN_B: [f64; 3],
+    /// [rad/s^2] Reference acceleration of R relative to N, in body-frame (B) components (always zero).
+    pub domega_RN_B: [f64; 3],
+}

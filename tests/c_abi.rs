@@ -1,0 +1,67 @@
+//! `cargo test` exercises the C ABI from C: the memo checks in `c_tests/` are compiled with
+//! the system C compiler (found by the `cc` crate) against `include/sunsafepoint.h` and the
+//! static library, and run through both update entry points.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// Builds the static library in a target directory of its own, so that this nested cargo
+/// does not wait on the lock of the cargo running the tests.
+fn static_library(root: &Path) -> PathBuf {
+    let target_dir = root.join("target/c-abi-tests");
+    let status = Command::new(env!("CARGO"))
+        .args(["build", "--lib", "--quiet", "--manifest-path"])
+        .arg(root.join("Cargo.toml"))
+        .arg("--target-dir")
+        .arg(&target_dir)
+        .status()
+        .expect("run cargo build");
+    assert!(status.success(), "cargo build of the static library failed");
+    target_dir.join("debug/libsunsafepoint.a")
+}
+
+#[test]
+fn memo_checks_pass_when_called_from_c() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let library = static_library(root);
+    let out_dir = root.join("target/c-abi-tests/bin");
+    std::fs::create_dir_all(&out_dir).unwrap();
+    let compiler = cc::Build::new()
+        .cargo_metadata(false)
+        .opt_level(0)
+        .host(env!("HOST_TRIPLE"))
+        .target(env!("HOST_TRIPLE"))
+        .get_compiler();
+
+    let mut checks: Vec<PathBuf> = std::fs::read_dir(root.join("c_tests"))
+        .unwrap()
+        .map(|entry| entry.unwrap().path())
+        .filter(|path| path.extension().is_some_and(|ext| ext == "c"))
+        .collect();
+    checks.sort();
+    assert_eq!(checks.len(), 7, "the memo's five checks and Basilisk's two extra cases");
+
+    for source in &checks {
+        let exe = out_dir.join(source.file_stem().unwrap());
+        let status = compiler
+            .to_command()
+            .args(["-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-I"])
+            .arg(root.join("include"))
+            .arg(source)
+            .arg(&library)
+            .args(["-lpthread", "-lm", "-ldl", "-lrt", "-lutil", "-o"])
+            .arg(&exe)
+            .status()
+            .expect("run the C compiler");
+        assert!(status.success(), "compiling {} failed", source.display());
+        for wiring in ["imu", "nav"] {
+            let output = Command::new(&exe).arg(wiring).output().unwrap();
+            assert!(
+                output.status.success(),
+                "{} {wiring} failed:\n{}",
+                exe.display(),
+                String::from_utf8_lossy(&output.stderr)
+            );
+        }
+    }
+}
