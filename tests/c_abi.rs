@@ -1,6 +1,6 @@
-//! `cargo test` exercises the C ABI from C: the memo checks in `c_tests/` are compiled with
-//! the system C compiler (found by the `cc` crate) against `include/sunsafepoint.h` and the
-//! static library, and run through both update entry points.
+//! `cargo test` exercises the C ABI from C: the memo checks and the bad-input check in
+//! `c_tests/` are compiled with the system C compiler (found by the `cc` crate) against
+//! `include/sunsafepoint.h` and the static library, and run through both update entry points.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -39,7 +39,7 @@ fn memo_checks_pass_when_called_from_c() {
         .filter(|path| path.extension().is_some_and(|ext| ext == "c"))
         .collect();
     checks.sort();
-    assert_eq!(checks.len(), 7, "the memo's five checks and Basilisk's two extra cases");
+    assert_eq!(checks.len(), 8, "the memo's five checks, Basilisk's two extra cases and the bad-input check");
 
     for source in &checks {
         let exe = out_dir.join(source.file_stem().unwrap());
