@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.21)
 
 # The version has one source: Cargo.toml.
 file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml" _sunsafepoint_version_line
@@ -12,7 +12,13 @@ project(sunsafepoint VERSION ${_sunsafepoint_version} LANGUAGES C)
 find_program(SUNSAFEPOINT_CARGO cargo REQUIRED)
 set(SUNSAFEPOINT_CARGO_DIR "${CMAKE_CURRENT_BINARY_DIR}/cargo")
 set(SUNSAFEPOINT_STATIC_LIB "${SUNSAFEPOINT_CARGO_DIR}/release/libsunsafepoint.a")
-set(SUNSAFEPOINT_SHARED_LIB "${SUNSAFEPOINT_CARGO_DIR}/release/libsunsafepoint.so")
+set(_sunsafepoint_cargo_shared_lib "${SUNSAFEPOINT_CARGO_DIR}/release/libsunsafepoint.so")
+# The shared library under its versioned name, next to the links the loader and the linker
+# look for: libsunsafepoint.so -> libsunsafepoint.so.MAJOR (the SONAME build.rs sets) ->
+# libsunsafepoint.so.MAJOR.MINOR.PATCH.
+set(SUNSAFEPOINT_LIB_DIR "${CMAKE_CURRENT_BINARY_DIR}/lib")
+set(SUNSAFEPOINT_SONAME "libsunsafepoint.so.${PROJECT_VERSION_MAJOR}")
+set(SUNSAFEPOINT_SHARED_LIB "${SUNSAFEPOINT_LIB_DIR}/libsunsafepoint.so.${PROJECT_VERSION}")
 set(SUNSAFEPOINT_INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/include")
 file(GLOB_RECURSE _sunsafepoint_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.rs")
 
@@ -21,7 +27,12 @@ add_custom_command(
   COMMAND "${SUNSAFEPOINT_CARGO}" build --release --lib
           --manifest-path "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml"
           --target-dir "${SUNSAFEPOINT_CARGO_DIR}"
-  DEPENDS ${_sunsafepoint_sources} "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml"
+  COMMAND "${CMAKE_COMMAND}" -E make_directory "${SUNSAFEPOINT_LIB_DIR}"
+  COMMAND "${CMAKE_COMMAND}" -E copy_if_different "${_sunsafepoint_cargo_shared_lib}" "${SUNSAFEPOINT_SHARED_LIB}"
+  COMMAND "${CMAKE_COMMAND}" -E create_symlink "libsunsafepoint.so.${PROJECT_VERSION}"
+          "${SUNSAFEPOINT_LIB_DIR}/${SUNSAFEPOINT_SONAME}"
+  COMMAND "${CMAKE_COMMAND}" -E create_symlink "${SUNSAFEPOINT_SONAME}" "${SUNSAFEPOINT_LIB_DIR}/libsunsafepoint.so"
+  DEPENDS ${_sunsafepoint_sources} "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/build.rs"
   COMMENT "Building the sunsafepoint Rust library with cargo"
   USES_TERMINAL)
 add_custom_target(sunsafepoint_cargo_build ALL
@@ -40,15 +51,70 @@ add_dependencies(sunsafepoint::static sunsafepoint_cargo_build)
 add_library(sunsafepoint::shared SHARED IMPORTED GLOBAL)
 set_target_properties(sunsafepoint::shared PROPERTIES
   IMPORTED_LOCATION "${SUNSAFEPOINT_SHARED_LIB}"
-  IMPORTED_NO_SONAME FALSE
+  IMPORTED_SONAME "${SUNSAFEPOINT_SONAME}"
   INTERFACE_INCLUDE_DIRECTORIES "${SUNSAFEPOINT_INCLUDE_DIR}")
 add_dependencies(sunsafepoint::shared sunsafepoint_cargo_build)
 
 add_library(sunsafepoint::sunsafepoint ALIAS sunsafepoint::static)
 
+# Installation: header, both libraries, a CMake package giving the targets above, and a
+# pkg-config file. On by default only when this is the top-level project.
+option(SUNSAFEPOINT_INSTALL "Install the sunsafepoint header, libraries and package files" ${PROJECT_IS_TOP_LEVEL})
+if(SUNSAFEPOINT_INSTALL)
+  include(GNUInstallDirs)
+  include(CMakePackageConfigHelpers)
+  set(SUNSAFEPOINT_CMAKE_PACKAGE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/sunsafepoint")
+  install(FILES "${SUNSAFEPOINT_INCLUDE_DIR}/sunsafepoint.h" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+  install(FILES "${SUNSAFEPOINT_STATIC_LIB}" DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+  install(FILES "${SUNSAFEPOINT_SHARED_LIB}" "${SUNSAFEPOINT_LIB_DIR}/${SUNSAFEPOINT_SONAME}"
+                "${SUNSAFEPOINT_LIB_DIR}/libsunsafepoint.so"
+          DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+          PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+
+  configure_package_config_file("${CMAKE_CURRENT_SOURCE_DIR}/cmake/sunsafepointConfig.cmake.in"
+    "${CMAKE_CURRENT_BINARY_DIR}/sunsafepointConfig.cmake"
+    INSTALL_DESTINATION "${SUNSAFEPOINT_CMAKE_PACKAGE_DIR}"
+    PATH_VARS CMAKE_INSTALL_INCLUDEDIR CMAKE_INSTALL_LIBDIR)
+  write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/sunsafepointConfigVersion.cmake"
+    COMPATIBILITY SameMajorVersion)
+  install(FILES "${CMAKE_CURRENT_BINARY_DIR}/sunsafepointConfig.cmake"
+                "${CMAKE_CURRENT_BINARY_DIR}/sunsafepointConfigVersion.cmake"
+          DESTINATION "${SUNSAFEPOINT_CMAKE_PACKAGE_DIR}")
+
+  # pkg-config: paths relative to the .pc file, so the prefix may move (`--prefix`).
+  # Libs.private leaves libgcc_s to the compiler driver, which adds it where needed; it has
+  # no static archive, so naming it would break `cc -static`.
+  if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+    set(SUNSAFEPOINT_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+  else()
+    file(RELATIVE_PATH _sunsafepoint_pc_up "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+    string(REGEX REPLACE "/$" "" _sunsafepoint_pc_up "${_sunsafepoint_pc_up}")
+    set(SUNSAFEPOINT_PC_PREFIX "\${pcfiledir}/${_sunsafepoint_pc_up}")
+  endif()
+  foreach(_dir LIBDIR INCLUDEDIR)
+    if(IS_ABSOLUTE "${CMAKE_INSTALL_${_dir}}")
+      set(SUNSAFEPOINT_PC_${_dir} "${CMAKE_INSTALL_${_dir}}")
+    else()
+      set(SUNSAFEPOINT_PC_${_dir} "\${prefix}/${CMAKE_INSTALL_${_dir}}")
+    endif()
+  endforeach()
+  set(_sunsafepoint_pc_libs ${SUNSAFEPOINT_STATIC_LINK_LIBS})
+  list(REMOVE_ITEM _sunsafepoint_pc_libs gcc_s)
+  list(TRANSFORM _sunsafepoint_pc_libs PREPEND "-l")
+  string(JOIN " " SUNSAFEPOINT_PC_LIBS_PRIVATE ${_sunsafepoint_pc_libs})
+  configure_file("${CMAKE_CURRENT_SOURCE_DIR}/cmake/sunsafepoint.pc.in" "${CMAKE_CURRENT_BINARY_DIR}/sunsafepoint.pc" @ONLY)
+  install(FILES "${CMAKE_CURRENT_BINARY_DIR}/sunsafepoint.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
+endif()
+
 if(PROJECT_IS_TOP_LEVEL)
   include(CTest)
   if(BUILD_TESTING)
     add_subdirectory(c_tests)
+    add_subdirectory(tests/abi)
+    add_subdirectory(tests/install)
+  endif()
+  option(SUNSAFEPOINT_BUILD_BENCHMARKS "Build the C benchmark against Basilisk (benches/run_c_bench.sh)" OFF)
+  if(SUNSAFEPOINT_BUILD_BENCHMARKS)
+    add_subdirectory(benches/c)
   endif()
 endif()

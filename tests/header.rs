@@ -1,12 +1,39 @@
 //! The checked-in C header must be exactly what the pinned cbindgen generates.
 //! `SUNSAFEPOINT_BLESS_HEADER=1 cargo test --test header` rewrites it.
+//! The version macros come from Cargo.toml through Cargo's `CARGO_PKG_VERSION_*`, since
+//! cbindgen cannot evaluate a constant parsed from them.
 
 use std::path::Path;
+
+/// The header's version block: `SUNSAFEPOINT_VERSION_MAJOR/MINOR/PATCH`, the combined
+/// `SUNSAFEPOINT_VERSION` (`MAJOR * 10000 + MINOR * 100 + PATCH`) and the string.
+fn version_macros() -> String {
+    let part = |s: &str| s.parse::<u32>().expect("numeric version component");
+    let major = part(env!("CARGO_PKG_VERSION_MAJOR"));
+    let minor = part(env!("CARGO_PKG_VERSION_MINOR"));
+    let patch = part(env!("CARGO_PKG_VERSION_PATCH"));
+    let combined = major * 10_000 + minor * 100 + patch;
+    [
+        "",
+        "/**",
+        " * Release of this header, from the crate version in Cargo.toml. SUNSAFEPOINT_VERSION is",
+        " * MAJOR * 10000 + MINOR * 100 + PATCH (10203 for 1.2.3), usable in `#if`;",
+        " * SunSafePoint_version() returns the same number for the library actually linked.",
+        " */",
+        &format!("#define SUNSAFEPOINT_VERSION_MAJOR {major}"),
+        &format!("#define SUNSAFEPOINT_VERSION_MINOR {minor}"),
+        &format!("#define SUNSAFEPOINT_VERSION_PATCH {patch}"),
+        &format!("#define SUNSAFEPOINT_VERSION {combined}"),
+        &format!("#define SUNSAFEPOINT_VERSION_STRING \"{major}.{minor}.{patch}\""),
+    ]
+    .join("\n")
+}
 
 #[test]
 fn checked_in_header_matches_cbindgen() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let config = cbindgen::Config::from_file(root.join("cbindgen.toml")).expect("cbindgen.toml");
+    let mut config = cbindgen::Config::from_file(root.join("cbindgen.toml")).expect("cbindgen.toml");
+    config.after_includes = Some(version_macros());
     let mut generated = Vec::new();
     cbindgen::Builder::new()
         .with_crate(root)
@@ -25,4 +52,43 @@ fn checked_in_header_matches_cbindgen() {
         "include/sunsafepoint.h differs from cbindgen's output; regenerate it with \
          SUNSAFEPOINT_BLESS_HEADER=1 cargo test --test header and review the diff"
     );
+}
+
+/// The `version = "..."` of Cargo.toml's `[package]` table, read from the file itself.
+fn cargo_toml_version(root: &Path) -> (u32, u32, u32) {
+    let manifest = std::fs::read_to_string(root.join("Cargo.toml")).expect("read Cargo.toml");
+    let package = manifest.split("\n[").find(|table| table.starts_with("[package]") || table.starts_with("package]"));
+    let line = package
+        .and_then(|table| table.lines().find(|line| line.starts_with("version = \"")))
+        .expect("[package] version in Cargo.toml");
+    let parts: Vec<u32> = line["version = \"".len()..line.len() - 1]
+        .split('.')
+        .map(|part| part.parse().expect("numeric version component"))
+        .collect();
+    assert_eq!(parts.len(), 3, "MAJOR.MINOR.PATCH in Cargo.toml, got {line}");
+    (parts[0], parts[1], parts[2])
+}
+
+/// The value of `#define NAME value` in the checked-in header.
+fn header_define(header: &str, name: &str) -> String {
+    let prefix = format!("#define {name} ");
+    header
+        .lines()
+        .find_map(|line| line.strip_prefix(prefix.as_str()))
+        .unwrap_or_else(|| panic!("{name} not defined in include/sunsafepoint.h"))
+        .to_string()
+}
+
+#[test]
+fn version_macros_and_function_agree_with_cargo_toml() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let (major, minor, patch) = cargo_toml_version(root);
+    let header = std::fs::read_to_string(root.join("include/sunsafepoint.h")).expect("read header");
+    assert_eq!(header_define(&header, "SUNSAFEPOINT_VERSION_MAJOR"), major.to_string());
+    assert_eq!(header_define(&header, "SUNSAFEPOINT_VERSION_MINOR"), minor.to_string());
+    assert_eq!(header_define(&header, "SUNSAFEPOINT_VERSION_PATCH"), patch.to_string());
+    let combined = major * 10_000 + minor * 100 + patch;
+    assert_eq!(header_define(&header, "SUNSAFEPOINT_VERSION"), combined.to_string());
+    assert_eq!(header_define(&header, "SUNSAFEPOINT_VERSION_STRING"), format!("\"{major}.{minor}.{patch}\""));
+    assert_eq!(sunsafepoint::ffi::SunSafePoint_version(), combined);
 }

@@ -1,0 +1,95 @@
+# Header and ABI hygiene: the header on its own in each C and C++ standard, a C++ program,
+# the version macros and function against Cargo.toml, the Legacy Code Tool call sequence,
+# the shared library's exports and SONAME, and the payload layouts against Basilisk's own
+# headers.
+enable_language(CXX)
+
+set(_strict -Wall -Wextra -Wpedantic -Werror)
+
+# The header as the whole translation unit, so it cannot lean on anything included before.
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  foreach(std c99 c11)
+    add_test(NAME abi.header_alone.${std}
+      COMMAND "${CMAKE_C_COMPILER}" -std=${std} ${_strict} -Wstrict-prototypes -fsyntax-only
+              -x c "${SUNSAFEPOINT_INCLUDE_DIR}/sunsafepoint.h")
+  endforeach()
+  foreach(std c++11 c++17)
+    add_test(NAME abi.header_alone.${std}
+      COMMAND "${CMAKE_CXX_COMPILER}" -std=${std} ${_strict} -fsyntax-only
+              -x c++ "${SUNSAFEPOINT_INCLUDE_DIR}/sunsafepoint.h")
+  endforeach()
+else()
+  message(WARNING "abi.header_alone tests need a GCC- or Clang-compatible compiler; not registered")
+endif()
+
+# A C++11 program against each library: the memo's nominal check through both entry points.
+foreach(kind static shared)
+  add_executable(abi_cxx_program_${kind} cxx_program.cpp)
+  target_link_libraries(abi_cxx_program_${kind} PRIVATE sunsafepoint::${kind})
+  set_target_properties(abi_cxx_program_${kind} PROPERTIES
+    CXX_STANDARD 11 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+  target_compile_options(abi_cxx_program_${kind} PRIVATE ${_strict})
+  add_test(NAME abi.cxx_program.${kind} COMMAND abi_cxx_program_${kind})
+endforeach()
+
+# The version macros and SunSafePoint_version() against the version CMake read from
+# Cargo.toml, for the library of each kind.
+foreach(kind static shared)
+  add_executable(abi_version_${kind} version.c)
+  target_link_libraries(abi_version_${kind} PRIVATE sunsafepoint::${kind})
+  target_compile_definitions(abi_version_${kind} PRIVATE
+    CARGO_VERSION_MAJOR=${PROJECT_VERSION_MAJOR} CARGO_VERSION_MINOR=${PROJECT_VERSION_MINOR}
+    CARGO_VERSION_PATCH=${PROJECT_VERSION_PATCH} "CARGO_VERSION_STRING=\"${PROJECT_VERSION}\"")
+  set_target_properties(abi_version_${kind} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_compile_options(abi_version_${kind} PRIVATE ${_strict})
+  add_test(NAME abi.version.${kind} COMMAND abi_version_${kind})
+endforeach()
+
+# The Simulink Legacy Code Tool glue (examples/simulink), called as the S-function would.
+add_executable(abi_lct_sequence lct_sequence.c "${PROJECT_SOURCE_DIR}/examples/simulink/sunsafepoint_lct.c")
+target_include_directories(abi_lct_sequence PRIVATE "${PROJECT_SOURCE_DIR}/examples/simulink")
+target_link_libraries(abi_lct_sequence PRIVATE sunsafepoint::static m)
+set_target_properties(abi_lct_sequence PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(abi_lct_sequence PRIVATE ${_strict})
+add_test(NAME abi.lct_sequence COMMAND abi_lct_sequence)
+
+# The shared library exports exactly the header's functions, under the SONAME with the
+# major version.
+foreach(tool NM OBJDUMP)
+  if(NOT CMAKE_${tool})
+    string(TOLOWER ${tool} _tool)
+    find_program(CMAKE_${tool} ${_tool} REQUIRED)
+  endif()
+endforeach()
+add_test(NAME abi.shared_exports
+  COMMAND "${CMAKE_COMMAND}" -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP}
+          -DLIBRARY=${SUNSAFEPOINT_SHARED_LIB} -DSONAME=${SUNSAFEPOINT_SONAME}
+          -DHEADER=${SUNSAFEPOINT_INCLUDE_DIR}/sunsafepoint.h
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/exports.cmake")
+
+# Payload layouts: ours and bsk-sdk's headers (same typedef names) in separate translation
+# units, each filling a table of offsets, sizes and types that a third one compares.
+find_program(SUNSAFEPOINT_PYTHON NAMES python3 python HINTS "${PROJECT_SOURCE_DIR}/.venv/bin")
+if(SUNSAFEPOINT_PYTHON)
+  execute_process(
+    COMMAND "${SUNSAFEPOINT_PYTHON}" -c "import bsk_sdk, os; print(os.path.dirname(bsk_sdk.__file__))"
+    OUTPUT_VARIABLE _bsk_sdk_dir OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _bsk_sdk_found)
+endif()
+set(_bsk_payload_dir "${_bsk_sdk_dir}/include/Basilisk/architecture/msgPayloadDefC")
+if(SUNSAFEPOINT_PYTHON AND _bsk_sdk_found EQUAL 0 AND EXISTS "${_bsk_payload_dir}/NavAttMsgPayload.h")
+  add_library(abi_layout_basilisk OBJECT layout_basilisk.c)
+  target_include_directories(abi_layout_basilisk PRIVATE "${_bsk_payload_dir}")
+  add_library(abi_layout_ours OBJECT layout_ours.c)
+  target_include_directories(abi_layout_ours PRIVATE "${SUNSAFEPOINT_INCLUDE_DIR}")
+  add_executable(abi_payload_layout layout_main.c
+    $<TARGET_OBJECTS:abi_layout_basilisk> $<TARGET_OBJECTS:abi_layout_ours>)
+  foreach(target abi_layout_basilisk abi_layout_ours abi_payload_layout)
+    set_target_properties(${target} PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+    target_compile_options(${target} PRIVATE ${_strict})
+  endforeach()
+  add_test(NAME abi.payload_layout COMMAND abi_payload_layout)
+else()
+  message(WARNING "bsk_sdk not importable by ${SUNSAFEPOINT_PYTHON}: abi.payload_layout will fail "
+                  "(run .ci/test-all.sh, which installs it into .venv)")
+  add_test(NAME abi.payload_layout COMMAND "${CMAKE_COMMAND}" -E false)
+endif()
