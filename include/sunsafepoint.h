@@ -17,6 +17,17 @@
 #include <stdint.h>
 
 /**
+ * Release of this header, from the crate version in Cargo.toml. SUNSAFEPOINT_VERSION is
+ * MAJOR * 10000 + MINOR * 100 + PATCH (10203 for 1.2.3), usable in `#if`;
+ * SunSafePoint_version() returns the same number for the library actually linked.
+ */
+#define SUNSAFEPOINT_VERSION_MAJOR 1
+#define SUNSAFEPOINT_VERSION_MINOR 0
+#define SUNSAFEPOINT_VERSION_PATCH 0
+#define SUNSAFEPOINT_VERSION 10000
+#define SUNSAFEPOINT_VERSION_STRING "1.0.0"
+
+/**
  * Value of `SunSafePointConfig::resetState` after a successful `SunSafePoint_reset`.
  * Any other value (zero after `= {0}`, or what a failed reset leaves) means "not reset".
  */
@@ -40,13 +51,13 @@
 
 /**
  * Reset: `sHatBdyCmd` has a NaN or infinite component, or a norm below 0.1. Update: the
- * `sHatBdyCmd` or `eHat180_B` that reset left has since been changed (reset again).
+ * unit `sHatBdyCmd` or `eHat180_B` that reset left has been edited since (reset again).
  */
 #define SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS 3
 
 /**
- * `minUnitMag` or `smallAngle` is negative, NaN or infinite, or `omega_RN_B` or
- * `sunAxisSpinRate` is NaN or infinite.
+ * Reset: `minUnitMag` or `smallAngle` is negative, NaN or infinite, or `omega_RN_B` or
+ * `sunAxisSpinRate` is NaN or infinite. Update: one of them has been edited so since reset.
  */
 #define SUNSAFEPOINT_STATUS_INVALID_PARAMETER 4
 
@@ -193,8 +204,12 @@ extern "C" {
  * Validates the parameters, normalises `sHatBdyCmd` in place and computes `eHat180_B`
  * (memo eqs. 8-9). Call before the first update and again after changing any parameter.
  *
- * On failure only `resetState` changes: the config is marked not reset, and updates
- * return `SUNSAFEPOINT_STATUS_NOT_RESET` until a reset succeeds.
+ * Refused, in this order: a NULL config (`SUNSAFEPOINT_STATUS_NULL_POINTER`); `sHatBdyCmd`
+ * non-finite or of norm below 0.1 (`SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`);
+ * `minUnitMag` or `smallAngle` negative or non-finite, or `omega_RN_B` or `sunAxisSpinRate`
+ * non-finite (`SUNSAFEPOINT_STATUS_INVALID_PARAMETER`). A failed reset changes nothing but
+ * `resetState`, which marks the config unusable: updates return
+ * `SUNSAFEPOINT_STATUS_NOT_RESET` until a reset succeeds. No heap, no global state, no panic.
  *
  * @param config    module configuration; must be valid for reads and writes, or NULL.
  * @param callTime  [ns] scheduler time; accepted for Basilisk parity, not used.
@@ -210,7 +225,22 @@ int32_t SunSafePoint_reset(SunSafePointConfig *config, uint64_t callTime);
 /**
  * One guidance update with the memo's wiring: the body rate comes from the IMU message's
  * `AngVelBody`. Writes `*attGuidanceOutMsg` and the telemetry `sunAngleErr` and
- * `sunMnvrVec` only on `SUNSAFEPOINT_STATUS_OK`; on any other status nothing changes.
+ * `sunMnvrVec` only on `SUNSAFEPOINT_STATUS_OK`; on any other status the output message
+ * and the config are left exactly as they were, so the caller can hold the last good
+ * command or go to its fault handling.
+ *
+ * Refused, in this order: a NULL pointer, any argument (`SUNSAFEPOINT_STATUS_NULL_POINTER`);
+ * a config not reset successfully, never or not since a failed reset
+ * (`SUNSAFEPOINT_STATUS_NOT_RESET`); a config edited in place since its reset so that its
+ * state is no longer what reset leaves (`SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`,
+ * `SUNSAFEPOINT_STATUS_INVALID_PARAMETER`); a NaN or infinite component of the sun heading
+ * (`SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR`) or of the body rate
+ * (`SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE`); a result that would not be finite, such as an
+ * overflowing rate error (`SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT`).
+ *
+ * On `SUNSAFEPOINT_STATUS_OK` every output component is finite and |sigma_BR| <= 1. The sun
+ * heading may have any finite magnitude, subnormal ones included; it counts as available
+ * when its true norm exceeds `minUnitMag`. No heap, no global state, no panic.
  *
  * @param config             module configuration, reset successfully.
  * @param callTime           [ns] scheduler time; accepted for Basilisk parity, not used.
@@ -248,6 +278,13 @@ int32_t SunSafePoint_updateNav(SunSafePointConfig *config,
                                const NavAttMsgPayload *sunDirectionInMsg,
                                const NavAttMsgPayload *imuInMsg,
                                AttGuidMsgPayload *attGuidanceOutMsg);
+
+/**
+ * The version of the library linked, as `MAJOR * 10000 + MINOR * 100 + PATCH` (10203 for
+ * 1.2.3): the value of `SUNSAFEPOINT_VERSION` in the header of the same release. Compare
+ * the two to detect a header and library of different releases.
+ */
+uint32_t SunSafePoint_version(void);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -19,10 +19,10 @@ pub const SUNSAFEPOINT_STATUS_NULL_POINTER: i32 = 1;
 /// failed). Nothing was written.
 pub const SUNSAFEPOINT_STATUS_NOT_RESET: i32 = 2;
 /// Reset: `sHatBdyCmd` has a NaN or infinite component, or a norm below 0.1. Update: the
-/// `sHatBdyCmd` or `eHat180_B` that reset left has since been changed (reset again).
+/// unit `sHatBdyCmd` or `eHat180_B` that reset left has been edited since (reset again).
 pub const SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS: i32 = 3;
-/// `minUnitMag` or `smallAngle` is negative, NaN or infinite, or `omega_RN_B` or
-/// `sunAxisSpinRate` is NaN or infinite.
+/// Reset: `minUnitMag` or `smallAngle` is negative, NaN or infinite, or `omega_RN_B` or
+/// `sunAxisSpinRate` is NaN or infinite. Update: one of them has been edited so since reset.
 pub const SUNSAFEPOINT_STATUS_INVALID_PARAMETER: i32 = 4;
 /// Update: the sun heading `vehSunPntBdy` has a NaN or infinite component.
 pub const SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR: i32 = 5;
@@ -62,8 +62,12 @@ macro_rules! non_null {
 /// Validates the parameters, normalises `sHatBdyCmd` in place and computes `eHat180_B`
 /// (memo eqs. 8-9). Call before the first update and again after changing any parameter.
 ///
-/// On failure only `resetState` changes: the config is marked not reset, and updates
-/// return `SUNSAFEPOINT_STATUS_NOT_RESET` until a reset succeeds.
+/// Refused, in this order: a NULL config (`SUNSAFEPOINT_STATUS_NULL_POINTER`); `sHatBdyCmd`
+/// non-finite or of norm below 0.1 (`SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`);
+/// `minUnitMag` or `smallAngle` negative or non-finite, or `omega_RN_B` or `sunAxisSpinRate`
+/// non-finite (`SUNSAFEPOINT_STATUS_INVALID_PARAMETER`). A failed reset changes nothing but
+/// `resetState`, which marks the config unusable: updates return
+/// `SUNSAFEPOINT_STATUS_NOT_RESET` until a reset succeeds. No heap, no global state, no panic.
 ///
 /// @param config    module configuration; must be valid for reads and writes, or NULL.
 /// @param callTime  [ns] scheduler time; accepted for Basilisk parity, not used.
@@ -91,7 +95,22 @@ pub unsafe extern "C" fn SunSafePoint_reset(config: *mut SunSafePointConfig, cal
 
 /// One guidance update with the memo's wiring: the body rate comes from the IMU message's
 /// `AngVelBody`. Writes `*attGuidanceOutMsg` and the telemetry `sunAngleErr` and
-/// `sunMnvrVec` only on `SUNSAFEPOINT_STATUS_OK`; on any other status nothing changes.
+/// `sunMnvrVec` only on `SUNSAFEPOINT_STATUS_OK`; on any other status the output message
+/// and the config are left exactly as they were, so the caller can hold the last good
+/// command or go to its fault handling.
+///
+/// Refused, in this order: a NULL pointer, any argument (`SUNSAFEPOINT_STATUS_NULL_POINTER`);
+/// a config not reset successfully, never or not since a failed reset
+/// (`SUNSAFEPOINT_STATUS_NOT_RESET`); a config edited in place since its reset so that its
+/// state is no longer what reset leaves (`SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`,
+/// `SUNSAFEPOINT_STATUS_INVALID_PARAMETER`); a NaN or infinite component of the sun heading
+/// (`SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR`) or of the body rate
+/// (`SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE`); a result that would not be finite, such as an
+/// overflowing rate error (`SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT`).
+///
+/// On `SUNSAFEPOINT_STATUS_OK` every output component is finite and |sigma_BR| <= 1. The sun
+/// heading may have any finite magnitude, subnormal ones included; it counts as available
+/// when its true norm exceeds `minUnitMag`. No heap, no global state, no panic.
 ///
 /// @param config             module configuration, reset successfully.
 /// @param callTime           [ns] scheduler time; accepted for Basilisk parity, not used.
@@ -112,7 +131,7 @@ pub unsafe extern "C" fn SunSafePoint_update(
     attGuidanceOutMsg: *mut AttGuidMsgPayload,
 ) -> i32 {
     let _ = callTime;
-    let rate = non_null!(imuInMsg, as_ref).AngVelBody;
+    let rate = &non_null!(imuInMsg, as_ref).AngVelBody;
     update_with_rate(config, sunDirectionInMsg, rate, attGuidanceOutMsg)
 }
 
@@ -137,28 +156,62 @@ pub unsafe extern "C" fn SunSafePoint_updateNav(
     attGuidanceOutMsg: *mut AttGuidMsgPayload,
 ) -> i32 {
     let _ = callTime;
-    let rate = non_null!(imuInMsg, as_ref).omega_BN_B;
+    let rate = &non_null!(imuInMsg, as_ref).omega_BN_B;
     update_with_rate(config, sunDirectionInMsg, rate, attGuidanceOutMsg)
 }
 
-/// The part both update entry points share, once the body rate has been read.
+/// A config edited in place since its reset is refused, not trusted: the guarantees of a
+/// successful update (finite outputs, |sigma_BR| <= 1) rest on what reset left, a unit
+/// `sHatBdyCmd` and `eHat180_B` and valid tuning. A few comparisons, no square root.
+#[allow(clippy::eq_op)]
+fn check_reset_state(config: &SunSafePointConfig) -> Result<(), i32> {
+    // Evaluated without short-circuits, so that the common case costs one branch.
+    let unit = |v: &[f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - 1.0).abs() <= 8.0 * f64::EPSILON;
+    let threshold = |x: f64| (0.0..=f64::MAX).contains(&x);
+    let w = &config.omega_RN_B;
+    // x − x is 0 for finite x and NaN otherwise.
+    let rates_finite = (w[0] - w[0]) + (w[1] - w[1]) + (w[2] - w[2]) + (config.sunAxisSpinRate - config.sunAxisSpinRate) == 0.0;
+    let axes = unit(&config.sHatBdyCmd) & unit(&config.eHat180_B);
+    let tuning = threshold(config.minUnitMag) & threshold(config.smallAngle) & rates_finite;
+    if axes & tuning {
+        Ok(())
+    } else if !axes {
+        Err(SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS)
+    } else {
+        Err(SUNSAFEPOINT_STATUS_INVALID_PARAMETER)
+    }
+}
+
+/// Reads a message vector one component at a time. Callers typically have just written
+/// the message, field by field or with a memcpy of their own; a wider load spanning two of
+/// those stores cannot be forwarded from the store buffer and stalls the pipeline, so the
+/// loads are kept scalar (volatile, which the compiler may not merge).
+#[inline(always)]
+fn load_vector(v: &[f64; 3]) -> Vector3<f64> {
+    // SAFETY: each pointer comes from a reference to an initialised f64.
+    unsafe { Vector3::new(core::ptr::read_volatile(&v[0]), core::ptr::read_volatile(&v[1]), core::ptr::read_volatile(&v[2])) }
+}
+
+/// The part both update entry points share, once the body rate has been found. Inlined
+/// into each, so that the inputs are read once, straight from the caller's messages.
+#[inline(always)]
 fn update_with_rate(
     config: *mut SunSafePointConfig,
     sunDirectionInMsg: *const NavAttMsgPayload,
-    omega_BN_B: [f64; 3],
+    omega_BN_B: &[f64; 3],
     attGuidanceOutMsg: *mut AttGuidMsgPayload,
 ) -> i32 {
-    let sun = non_null!(sunDirectionInMsg, as_ref).vehSunPntBdy;
+    let sun = &non_null!(sunDirectionInMsg, as_ref).vehSunPntBdy;
     let out = non_null!(attGuidanceOutMsg, as_mut);
     let config = non_null!(config, as_mut);
     if config.resetState != SUNSAFEPOINT_RESET_DONE {
         return SUNSAFEPOINT_STATUS_NOT_RESET;
     }
-    let module = match Module::from_reset_state(config.parameters(), Vector3::from(config.eHat180_B)) {
-        Ok(module) => module,
-        Err(error) => return reset_status(error),
-    };
-    match guidance::update(&module, &Vector3::from(sun), &Vector3::from(omega_BN_B)) {
+    if let Err(status) = check_reset_state(config) {
+        return status;
+    }
+    let module = Module { parameters: config.parameters(), eHat180_B: Vector3::from(config.eHat180_B) };
+    match guidance::update(&module, &load_vector(sun), &load_vector(omega_BN_B)) {
         Ok(update) => {
             let g = &update.guidance;
             *out = AttGuidMsgPayload {
@@ -172,4 +225,33 @@ fn update_with_rate(
         }
         Err(error) => update_status(error),
     }
+}
+
+/// Parses one decimal component of the crate version at compile time. A component of
+/// `limit` or more fails the build: it would make `SUNSAFEPOINT_VERSION` ambiguous.
+const fn version_component(digits: &str, limit: u32) -> u32 {
+    let digits = digits.as_bytes();
+    assert!(!digits.is_empty(), "empty version component");
+    let mut value = 0u32;
+    let mut i = 0;
+    while i < digits.len() {
+        assert!(digits[i].is_ascii_digit(), "version component is not decimal");
+        value = value * 10 + (digits[i] - b'0') as u32;
+        i += 1;
+    }
+    assert!(value < limit, "version component too large for SUNSAFEPOINT_VERSION");
+    value
+}
+
+/// `MAJOR * 10000 + MINOR * 100 + PATCH`, from Cargo.toml.
+const VERSION: u32 = version_component(env!("CARGO_PKG_VERSION_MAJOR"), 400_000) * 10_000
+    + version_component(env!("CARGO_PKG_VERSION_MINOR"), 100) * 100
+    + version_component(env!("CARGO_PKG_VERSION_PATCH"), 100);
+
+/// The version of the library linked, as `MAJOR * 10000 + MINOR * 100 + PATCH` (10203 for
+/// 1.2.3): the value of `SUNSAFEPOINT_VERSION` in the header of the same release. Compare
+/// the two to detect a header and library of different releases.
+#[no_mangle]
+pub extern "C" fn SunSafePoint_version() -> u32 {
+    VERSION
 }

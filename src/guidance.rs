@@ -8,12 +8,13 @@
 //! Numerics. The memo writes Φ = acos(s·ŝc/|s|) and σ = tan(Φ/4) ê. Evaluated literally,
 //! acos loses half the digits near 0 and π, and |s| over- or underflows for components
 //! beyond about 1e±154. Here instead:
-//! - `s` is first scaled by an exact power of two so its largest component lies in [1, 2);
+//! - Where |s|² would over- or underflow, `s` is first scaled by an exact power of two;
 //!   σ, Φ and ê do not depend on |s|, and the availability test uses the true norm.
-//! - `s × ŝc` uses a fused multiply-add difference of products, accurate to a few ulps of
-//!   each component even when the vectors are nearly parallel, where the axis near π needs it.
-//! - Φ = atan2(|s × ŝc|, s·ŝc), accurate over the whole of [0, π].
-//! - tan(Φ/4) comes from half-angle identities without trigonometry (see [`tan_quarter_angle`]).
+//! - For Φ > π/2, where the axis ê grows ill-conditioned, `s × ŝc` is computed with fused
+//!   multiply-add differences of products, accurate to a few ulps of each component.
+//! - Φ and tan(Φ/4) come from half-angle identities of |s|, s·ŝc and |s × ŝc| (see
+//!   `attitude_error`), accurate over the whole of [0, π]; the one arctangent is a short
+//!   series after a table reduction (`atan_of_ratio`), not a library call.
 
 #![allow(non_snake_case)]
 
@@ -25,9 +26,6 @@ pub const MIN_COMMANDED_AXIS_NORM: f64 = 0.1;
 
 /// Below this norm of `ŝc × b1`, eq. (8) is ill-conditioned and eq. (9) is used instead.
 const EHAT180_MIN_CROSS_NORM: f64 = 0.1;
-
-/// How far `|sHatBdyCmd|²` may sit from 1 after reset's normalisation (a few ulps).
-const UNIT_NORM_SQUARED_TOLERANCE: f64 = 8.0 * f64::EPSILON;
 
 /// The parameters a user sets (memo §7.2). All zero except the axis are Basilisk's defaults.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -103,39 +101,30 @@ pub struct Update {
 /// Validates the parameters and derives the module state (memo §1.2.3, eqs. 8-9).
 pub fn reset(parameters: &Parameters) -> Result<Module, ResetError> {
     let axis = parameters.sHatBdyCmd;
-    if !all_finite(&axis) || axis.norm() < MIN_COMMANDED_AXIS_NORM {
+    if !all_finite(&[&axis]) {
+        return Err(ResetError::CommandedAxis);
+    }
+    // Scaled by a power of two first, so that |axis| neither overflows nor underflows; the
+    // limit is scaled alike and the result is the same as unscaled wherever that is finite.
+    let scale = inverse_binade(largest_magnitude(&axis));
+    let scaled = axis * scale;
+    let norm = scaled.norm();
+    if norm < MIN_COMMANDED_AXIS_NORM * scale {
         return Err(ResetError::CommandedAxis);
     }
     check_tuning(parameters)?;
-    let sHatBdyCmd = axis / axis.norm();
+    let sHatBdyCmd = scaled / norm;
     Ok(Module {
         parameters: Parameters { sHatBdyCmd, ..*parameters },
         eHat180_B: eigen_axis_180(&sHatBdyCmd),
     })
 }
 
-impl Module {
-    /// Rebuilds a module from state that a successful [`reset`] produced and that may since
-    /// have been edited in place (as C callers can): the tuning is checked again, and the
-    /// commanded axis must still be the unit vector reset left, with a finite `eHat180_B`.
-    pub fn from_reset_state(parameters: Parameters, eHat180_B: Vector3<f64>) -> Result<Self, ResetError> {
-        let axis = parameters.sHatBdyCmd;
-        if !all_finite(&axis)
-            || (axis.norm_squared() - 1.0).abs() > UNIT_NORM_SQUARED_TOLERANCE
-            || !all_finite(&eHat180_B)
-        {
-            return Err(ResetError::CommandedAxis);
-        }
-        check_tuning(&parameters)?;
-        Ok(Module { parameters, eHat180_B })
-    }
-}
-
 fn check_tuning(p: &Parameters) -> Result<(), ResetError> {
     let threshold_ok = |x: f64| x.is_finite() && x >= 0.0;
     if threshold_ok(p.minUnitMag)
         && threshold_ok(p.smallAngle)
-        && all_finite(&p.omega_RN_B)
+        && all_finite(&[&p.omega_RN_B])
         && p.sunAxisSpinRate.is_finite()
     {
         Ok(())
@@ -156,24 +145,26 @@ fn eigen_axis_180(sHatBdyCmd: &Vector3<f64>) -> Vector3<f64> {
 }
 
 /// One guidance update (memo §1.2): `sun` is the sun heading `s`, `omega_BN_B` the body rate.
+#[inline(always)]
 pub fn update(module: &Module, sun: &Vector3<f64>, omega_BN_B: &Vector3<f64>) -> Result<Update, UpdateError> {
-    if !all_finite(sun) {
-        return Err(UpdateError::SunVector);
-    }
-    if !all_finite(omega_BN_B) {
-        return Err(UpdateError::BodyRate);
+    if !all_finite(&[sun, omega_BN_B]) {
+        return Err(if all_finite(&[sun]) { UpdateError::BodyRate } else { UpdateError::SunVector });
     }
     let p = &module.parameters;
-    let scale = unit_range_scale(sun);
-    let s = scale.apply_vector(sun);
+    // A power of two scales away any magnitude without changing a digit of σ, Φ or ê.
+    // Both sides of the §1.2.2 test are scaled alike, so it still compares the true |s|:
+    // the product is exact, or overflows to infinity, or falls below the normal range
+    // only where n ≥ 1 exceeds it anyway.
+    let scale = inverse_binade(largest_magnitude(sun));
+    let s = sun * scale;
     let n = s.norm();
 
-    // §1.2.2: the heading is used only if its true norm exceeds minUnitMag (strictly);
-    // scaling both sides by the same power of two keeps the comparison exact.
-    let result = if n > scale.apply(p.minUnitMag) {
+    // §1.2.2: the heading is used only if its norm exceeds minUnitMag (strictly).
+    let result = if n > p.minUnitMag * scale {
         let (sigma_BR, sunMnvrVec, sunAngleErr) = attitude_error(module, &s, n);
-        // Eq. (4): ω_R/N = ŝ θ̇, about the unit sun heading.
-        let omega_RN_B = s * (p.sunAxisSpinRate / n);
+        // Eq. (4): ω_R/N = ŝ θ̇, about the unit sun heading; zero, without a division,
+        // in the default case of no spin.
+        let omega_RN_B = if p.sunAxisSpinRate == 0.0 { Vector3::zeros() } else { s * (p.sunAxisSpinRate / n) };
         Update {
             guidance: rate_errors(sigma_BR, omega_BN_B, omega_RN_B),
             sunAngleErr: Some(sunAngleErr),
@@ -187,7 +178,7 @@ pub fn update(module: &Module, sun: &Vector3<f64>, omega_BN_B: &Vector3<f64>) ->
         }
     };
     let g = &result.guidance;
-    if all_finite(&g.omega_BR_B) && all_finite(&g.omega_RN_B) && all_finite(&g.sigma_BR) {
+    if all_finite(&[&g.omega_BR_B, &g.omega_RN_B, &g.sigma_BR]) {
         Ok(result)
     } else {
         Err(UpdateError::Output)
@@ -195,6 +186,7 @@ pub fn update(module: &Module, sun: &Vector3<f64>, omega_BN_B: &Vector3<f64>) ->
 }
 
 /// Eqs. (5)-(7): ω_B/R = ω_B/N − ω_R/N, and dω_R/N = 0 (eq. 6).
+#[inline(always)]
 fn rate_errors(sigma_BR: Vector3<f64>, omega_BN_B: &Vector3<f64>, omega_RN_B: Vector3<f64>) -> Guidance {
     Guidance {
         sigma_BR,
@@ -204,21 +196,36 @@ fn rate_errors(sigma_BR: Vector3<f64>, omega_BN_B: &Vector3<f64>, omega_RN_B: Ve
     }
 }
 
-/// Eqs. (1)-(3) with the collinear cases of §1.2.3, for a sun heading `s` of norm `n` in
-/// [1, 2√3). Returns σ_B/R, the eigen-axis ê where one is commanded, and Φ.
+/// Eqs. (1)-(3) with the collinear cases of §1.2.3, for a sun heading `s` of norm `n`
+/// (already scaled into a range where its square is safe). Returns σ_B/R, the eigen-axis
+/// ê where one is commanded, and Φ.
+///
+/// With d = s·ŝc = n cos Φ, w = |s × ŝc| = n sin Φ, P = n + d and M = n − d (so P·M = w²),
+/// the half-angle identities give, without cancellation on either side of Φ = π/2:
+/// tan(Φ/2) = w/P and tan(Φ/4) = w/(P + √(2nP)) for d ≥ 0;
+/// cot(Φ/2) = w/M and tan(Φ/4) = M/(w + √(2nM)) for d < 0.
+#[inline(always)]
 fn attitude_error(module: &Module, s: &Vector3<f64>, n: f64) -> (Vector3<f64>, Option<Vector3<f64>>, f64) {
     let p = &module.parameters;
     let c = &p.sHatBdyCmd;
-    let cross = accurate_cross(s, c); // s × ŝc, eq. (1) numerator
-    let w = cross.norm();
     let d = s.dot(c);
-    let phi = w.atan2(d); // eq. (2), as atan2 to stay accurate near 0 and π
+    let cross = s.cross(c); // s × ŝc, the numerator of eq. (1)
+    let w = norm_of_small(&cross);
+    let (half, phi) = if d >= 0.0 {
+        let half = n + d;
+        (half, 2.0 * atan_of_ratio(w, half)) // eq. (2)
+    } else {
+        let half = n - d;
+        (half, (PI_HI - 2.0 * atan_of_ratio(w, half)) + PI_LO) // eq. (2)
+    };
 
     if phi < p.smallAngle {
         // §1.2.3, s ≈ ŝc: pointing is good enough, no correction.
         return (Vector3::zeros(), None, phi);
     }
-    let t = tan_quarter_angle(n, d, w);
+    // tan(Φ/4) ≤ 1 on [0, π]; the clamp only removes rounding.
+    let root = (2.0 * n * half).sqrt();
+    let t = if d >= 0.0 { w / (half + root) } else { half / (w + root) }.min(1.0);
     // §1.2.3, s ≈ −ŝc: ê is the fixed axis of eqs. (8)-(9). Exact opposition has no
     // cross-product axis at all, so it takes this branch whatever smallAngle is.
     let eHat = if PI - phi < p.smallAngle || (w == 0.0 && d < 0.0) {
@@ -226,30 +233,92 @@ fn attitude_error(module: &Module, s: &Vector3<f64>, n: f64) -> (Vector3<f64>, O
     } else if w == 0.0 {
         // s exactly along ŝc: Φ = 0 and no axis is defined; σ = 0.
         return (Vector3::zeros(), Some(Vector3::zeros()), phi);
+    } else if d < 0.0 {
+        // For Φ > π/2 the direction error of a plain cross product grows as 1/sin Φ, so
+        // the axis comes from one computed with fused multiply-adds.
+        let accurate = accurate_cross(s, c);
+        unit_vector(&accurate, norm_of_small(&accurate)) // eq. (1)
     } else {
-        cross / w // eq. (1)
+        unit_vector(&cross, w) // eq. (1)
     };
-    (onto_principal_set(eHat * t), Some(eHat), phi) // eq. (3)
+    let sigma = eHat * t; // eq. (3)
+    // For d ≥ 0, Φ ≤ π/2 and |σ| ≤ tan(π/8): only the d < 0 side can round past 1.
+    (if d < 0.0 { onto_principal_set(sigma) } else { sigma }, Some(eHat), phi)
 }
 
-/// tan(Φ/4) from n = |s|, d = s·ŝc = n cos Φ and w = |s × ŝc| = n sin Φ, without
-/// trigonometry and without cancellation. With P = n + d and M = n − d (so P·M = w²):
-/// tan(Φ/4) = w / (P + √(2nP)) is well conditioned for d ≥ 0, and, with P = w²/M,
-/// tan(Φ/4) = 1 / (w/M + √(2n/M)) for d < 0. Clamped to [0, 1], the range for Φ ∈ [0, π].
-fn tan_quarter_angle(n: f64, d: f64, w: f64) -> f64 {
-    let t = if d >= 0.0 {
-        let p = n + d;
-        w / (p + (2.0 * n * p).sqrt())
+/// Below this norm a vector's squared norm may underflow: it is rescaled by 2^600 first.
+/// A cross product this short means s within about 1e-140 rad of ±ŝc.
+const TINY_NORM: f64 = 1e-140;
+const TWO_POW_600: f64 = 4.149515568880993e180;
+
+/// |v| for a vector whose components may be far below 1 (none above a few units).
+#[inline(always)]
+fn norm_of_small(v: &Vector3<f64>) -> f64 {
+    let norm = v.norm();
+    if norm < TINY_NORM {
+        (v * TWO_POW_600).norm() / TWO_POW_600
     } else {
-        let m = n - d;
-        1.0 / (w / m + (2.0 * n / m).sqrt())
-    };
-    t.min(1.0)
+        norm
+    }
+}
+
+/// v/|v| for a non-zero `v` whose norm `norm` came from `norm_of_small`.
+#[inline(always)]
+fn unit_vector(v: &Vector3<f64>, norm: f64) -> Vector3<f64> {
+    if norm < TINY_NORM {
+        let lifted = v * TWO_POW_600;
+        lifted * (1.0 / lifted.norm())
+    } else {
+        v * (1.0 / norm)
+    }
+}
+
+/// π as the sum of two doubles, so that π − x keeps the accuracy of x.
+const PI_HI: f64 = PI;
+const PI_LO: f64 = 1.2246467991473532e-16;
+
+/// atan(k/16) for k = 0..=16, each as the sum of two doubles (from 50-digit arithmetic).
+const ATAN_SIXTEENTHS: [(f64, f64); 17] = [
+    (0.0, 0.0),
+    (0.06241880999595735, -1.5490756308295046e-18),
+    (0.12435499454676144, -3.1253241424539383e-18),
+    (0.18534794999569476, 4.180692268843079e-18),
+    (0.24497866312686414, 1.0698755618734451e-17),
+    (0.3028848683749714, -1.1010827903001369e-17),
+    (0.35877067027057225, -2.4623815582638635e-17),
+    (0.4124104415973873, -1.587652227770689e-17),
+    (0.4636476090008061, 2.2698777452961687e-17),
+    (0.5123894603107377, -2.5462781472855804e-17),
+    (0.5585993153435624, -5.4556305485916264e-18),
+    (0.6022873461349642, 2.950430737228402e-17),
+    (0.6435011087932844, 1.5834785051444286e-17),
+    (0.6823165548747481, 6.943223671560008e-18),
+    (0.7188299996216245, -2.1478388444456983e-17),
+    (0.7531512809621944, -2.4256934659182068e-17),
+    (core::f64::consts::FRAC_PI_4, 3.061616997868383e-17),
+];
+
+/// atan(y/x) for 0 ≤ y ≤ x, x > 0 (y a few ulps above x from rounding is fine), within
+/// about 1e-16 absolute, without a library call or a data-dependent loop.
+/// With c = k/16 the sixteenth nearest y/x, atan(y/x) = atan(c) + atan(r) with
+/// r = (y − c x)/(x + c y), |r| ≤ 1/32 (plus the rounding of the quotient that chose k). atan(r) is its
+/// alternating Taylor series to r⁹, whose first omitted term, r¹¹/11 < 3e-18, bounds the
+/// truncation error; it is evaluated in Estrin's form to keep the dependency chain short.
+#[inline(always)]
+fn atan_of_ratio(y: f64, x: f64) -> f64 {
+    let k = ((16.0 * y / x + 0.5) as usize).min(16);
+    let c = k as f64 * 0.0625;
+    let r = (y - c * x) / (x + c * y);
+    let z = r * r;
+    let series = z * ((-1.0 / 3.0 + z * (1.0 / 5.0)) + (z * z) * (-1.0 / 7.0 + z * (1.0 / 9.0)));
+    let (hi, lo) = ATAN_SIXTEENTHS[k];
+    hi + (lo + (r + r * series))
 }
 
 /// Keeps σ on the |σ| ≤ 1 set. For Φ ∈ [0, π], |σ| = tan(Φ/4) ≤ 1 already; only rounding in
 /// |ê| can put it a few ulps above 1, at Φ ≈ π. There the shadow set −σ/|σ|² describes the
 /// same 180° rotation but would flip the sign on rounding noise, so σ is scaled back instead.
+#[inline(always)]
 fn onto_principal_set(sigma: Vector3<f64>) -> Vector3<f64> {
     let s2 = sigma.norm_squared();
     if s2 > 1.0 {
@@ -263,6 +332,7 @@ fn onto_principal_set(sigma: Vector3<f64>) -> Vector3<f64> {
 
 /// `a × b`, each component as a fused multiply-add difference of products (Kahan's
 /// algorithm): within 2 ulps even when `a` and `b` are nearly parallel.
+#[inline(always)]
 fn accurate_cross(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector3<f64> {
     Vector3::new(
         difference_of_products(a.y, b.z, a.z, b.y),
@@ -272,51 +342,65 @@ fn accurate_cross(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector3<f64> {
 }
 
 /// `a·b − c·d` with the rounding error of `c·d` recovered by a fused multiply-add.
+#[inline(always)]
 fn difference_of_products(a: f64, b: f64, c: f64, d: f64) -> f64 {
     let cd = c * d;
     let cd_error = (-c).mul_add(d, cd);
     a.mul_add(b, -cd) + cd_error
 }
 
-/// An exact power-of-two scaling, applied as up to three factors so that none leaves the
-/// normal range. Products overflow to infinity or underflow below the normal range only
-/// where the comparison or direction they feed cannot change.
-#[derive(Debug, Clone, Copy)]
-struct PowerOfTwoScale {
-    factors: [f64; 3],
+/// 2^−e for `largest` in [2^e, 2^(e+1)): the power of two that brings a vector's largest
+/// component magnitude into [1, 2), read off the exponent bits. The two ends of the range
+/// are clamped, harmlessly: the largest normal binade lands in [2, 4), and subnormal or
+/// zero magnitudes are multiplied by 2^1023.
+#[inline(always)]
+fn inverse_binade(largest: f64) -> f64 {
+    let biased_exponent = (largest.to_bits() >> 52) & 0x7ff;
+    f64::from_bits(2046u64.saturating_sub(biased_exponent).clamp(1, 2046) << 52)
 }
 
-impl PowerOfTwoScale {
-    fn apply(&self, x: f64) -> f64 {
-        x * self.factors[0] * self.factors[1] * self.factors[2]
+/// The largest component magnitude of a finite vector (a plain comparison, as NaN needs
+/// no care here).
+#[inline(always)]
+fn largest_magnitude(v: &Vector3<f64>) -> f64 {
+    let larger = |a: f64, b: f64| if a > b { a } else { b };
+    larger(larger(v.x.abs(), v.y.abs()), v.z.abs())
+}
+
+/// True when no component of the vectors is NaN or infinite: x − x is 0 for finite x and
+/// NaN otherwise, so one comparison checks them all.
+#[inline(always)]
+#[allow(clippy::eq_op)]
+fn all_finite(vectors: &[&Vector3<f64>]) -> bool {
+    vectors.iter().fold(0.0, |sum, v| sum + (v.x - v.x) + (v.y - v.y) + (v.z - v.z)) == 0.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The table-and-series arctangent against the C library's, over [0, 1] and at the
+    /// table's break points (where k switches).
+    #[test]
+    fn atan_of_ratio_matches_the_library_within_an_ulp() {
+        let mut worst: f64 = 0.0;
+        let mut check = |y: f64, x: f64| {
+            let err = (atan_of_ratio(y, x) - y.atan2(x)).abs();
+            worst = worst.max(err);
+        };
+        for i in 0..=200_000 {
+            let u = i as f64 / 200_000.0;
+            check(u, 1.0);
+            check(u * 3.7, 3.7);
+            check(u * 1e-140, 1e-140);
+        }
+        for j in 1..32 {
+            let edge = j as f64 / 32.0;
+            for step in -4..=4 {
+                check(edge + step as f64 * f64::EPSILON, 1.0);
+            }
+        }
+        check(1.0 + 4.0 * f64::EPSILON, 1.0);
+        assert!(worst <= 1.2e-16, "worst difference {worst:e}");
     }
-
-    fn apply_vector(&self, v: &Vector3<f64>) -> Vector3<f64> {
-        v.map(|x| self.apply(x))
-    }
-}
-
-/// The scaling that brings the largest component magnitude of `v` into [1, 2). Components
-/// more than about 2^1022 times smaller than the largest lose precision, too little to
-/// move the direction. A zero vector gets the identity.
-fn unit_range_scale(v: &Vector3<f64>) -> PowerOfTwoScale {
-    let largest = v.x.abs().max(v.y.abs()).max(v.z.abs());
-    if largest == 0.0 {
-        return PowerOfTwoScale { factors: [1.0; 3] };
-    }
-    // Subnormal magnitudes have no exponent to read; lift them into the normal range first.
-    let lift = if largest < f64::MIN_POSITIVE { power_of_two(54) } else { 1.0 };
-    let exponent = (((largest * lift).to_bits() >> 52) & 0x7ff) as i32 - 1023;
-    // 2^-exponent in two halves, each within the normal range for exponent in [-1020, 1023].
-    let half = -exponent / 2;
-    PowerOfTwoScale { factors: [lift, power_of_two(half), power_of_two(-exponent - half)] }
-}
-
-/// 2^k for k in the normal exponent range [-1022, 1023].
-fn power_of_two(k: i32) -> f64 {
-    f64::from_bits(((k + 1023) as u64) << 52)
-}
-
-fn all_finite(v: &Vector3<f64>) -> bool {
-    v.iter().all(|x| x.is_finite())
 }

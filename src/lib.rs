@@ -51,3 +51,6 @@ pub use api::SunSafePoint;
 pub use config::{SunSafePointConfig, SUNSAFEPOINT_RESET_DONE};
 pub use messages::{AttGuidMsgPayload, IMUSensorBodyMsgPayload, NavAttMsgPayload};
 pub use guidance::{Guidance, Parameters, ResetError, UpdateError};
+/// The vector type of the Rust API, re-exported so that callers need not depend on the
+/// same `nalgebra` release themselves.
+pub use nalgebra::Vector3;

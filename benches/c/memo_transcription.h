@@ -1,0 +1,45 @@
+/* A plain C transcription of the memo's equations (1)-(7), acos and tan as written: the
+ * baseline for what a straightforward implementation costs. Not accurate near 0 and pi. */
+#ifndef MEMO_TRANSCRIPTION_H
+#define MEMO_TRANSCRIPTION_H
+
+#include <math.h>
+
+typedef struct {
+    double sHatBdyCmd[3], minUnitMag, smallAngle, omega_RN_B[3], sunAxisSpinRate, eHat180_B[3];
+} MemoConfig;
+
+static inline double memo_dot(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+static inline void memo_update(const MemoConfig *c, const double s[3], const double omega_BN_B[3], double sigma_BR[3],
+                               double omega_BR_B[3], double omega_RN_B[3], double domega_RN_B[3]) {
+    double sn = sqrt(memo_dot(s, s));
+    int i;
+    sigma_BR[0] = sigma_BR[1] = sigma_BR[2] = 0.0;
+    if (sn > c->minUnitMag) {
+        double ct = memo_dot(s, c->sHatBdyCmd) / sn;
+        double phi = acos(ct > 1.0 ? 1.0 : (ct < -1.0 ? -1.0 : ct)); /* eq. (2) */
+        if (phi >= c->smallAngle) {
+            double e[3], en, t = tan(phi / 4.0);
+            if (M_PI - phi < c->smallAngle) {
+                e[0] = c->eHat180_B[0], e[1] = c->eHat180_B[1], e[2] = c->eHat180_B[2];
+            } else { /* eq. (1) */
+                e[0] = s[1] * c->sHatBdyCmd[2] - s[2] * c->sHatBdyCmd[1];
+                e[1] = s[2] * c->sHatBdyCmd[0] - s[0] * c->sHatBdyCmd[2];
+                e[2] = s[0] * c->sHatBdyCmd[1] - s[1] * c->sHatBdyCmd[0];
+            }
+            en = sqrt(memo_dot(e, e));
+            if (en > 0.0) t /= en;
+            for (i = 0; i < 3; i++) sigma_BR[i] = t * e[i]; /* eq. (3) */
+        }
+        for (i = 0; i < 3; i++) omega_RN_B[i] = s[i] / sn * c->sunAxisSpinRate; /* eq. (4) */
+    } else {
+        for (i = 0; i < 3; i++) omega_RN_B[i] = c->omega_RN_B[i];
+    }
+    for (i = 0; i < 3; i++) {
+        omega_BR_B[i] = omega_BN_B[i] - omega_RN_B[i]; /* eqs. (5), (7) */
+        domega_RN_B[i] = 0.0;                          /* eq. (6) */
+    }
+}
+
+#endif
