@@ -8,7 +8,7 @@
 use nalgebra::{Matrix3, Vector3};
 use proptest::prelude::*;
 use proptest::sample::select;
-use proptest::test_runner::{Config, TestCaseError, TestRunner};
+use proptest::test_runner::{Config, RngSeed, TestCaseError, TestRunner};
 use std::cell::RefCell;
 use std::collections::BTreeMap;
 use std::io::Write;
@@ -17,11 +17,14 @@ use sunsafepoint::guidance::{Parameters, ResetError};
 /// Unit roundoff of `f64`.
 pub const U: f64 = f64::EPSILON / 2.0;
 
-/// Cases per property: a few thousand, fixed so every run does the same amount of work.
-/// `PROPTEST_CASES` raises it for a longer local run.
+/// Cases per property: a few thousand, fixed so every run does the same amount of work,
+/// from a fixed seed so every run draws the same cases (a failure in CI replays locally).
+/// `PROPTEST_CASES` raises the count and `PROPTEST_RNG_SEED` picks other cases for a longer
+/// local run.
 pub fn runner(default_cases: u32) -> TestRunner {
     let cases = std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(default_cases);
-    TestRunner::new(Config { cases, failure_persistence: None, ..Config::default() })
+    let seed = std::env::var("PROPTEST_RNG_SEED").ok().and_then(|v| v.parse().ok()).unwrap_or(0x5353_5052);
+    TestRunner::new(Config { cases, failure_persistence: None, rng_seed: RngSeed::Fixed(seed), ..Config::default() })
 }
 
 /// Any `f64` bit pattern: NaNs of every payload, both infinities, subnormals, both zeros.
