@@ -24,7 +24,7 @@ file(GLOB_RECURSE _sunsafepoint_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURC
 
 add_custom_command(
   OUTPUT "${SUNSAFEPOINT_STATIC_LIB}" "${SUNSAFEPOINT_SHARED_LIB}"
-  COMMAND "${SUNSAFEPOINT_CARGO}" build --release --lib
+  COMMAND "${SUNSAFEPOINT_CARGO}" build --release --lib --locked
           --manifest-path "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml"
           --target-dir "${SUNSAFEPOINT_CARGO_DIR}"
   COMMAND "${CMAKE_COMMAND}" -E make_directory "${SUNSAFEPOINT_LIB_DIR}"
@@ -32,7 +32,7 @@ add_custom_command(
   COMMAND "${CMAKE_COMMAND}" -E create_symlink "libsunsafepoint.so.${PROJECT_VERSION}"
           "${SUNSAFEPOINT_LIB_DIR}/${SUNSAFEPOINT_SONAME}"
   COMMAND "${CMAKE_COMMAND}" -E create_symlink "${SUNSAFEPOINT_SONAME}" "${SUNSAFEPOINT_LIB_DIR}/libsunsafepoint.so"
-  DEPENDS ${_sunsafepoint_sources} "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/build.rs"
+  DEPENDS ${_sunsafepoint_sources} "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.lock" "${CMAKE_CURRENT_SOURCE_DIR}/build.rs"
   COMMENT "Building the sunsafepoint Rust library with cargo"
   USES_TERMINAL)
 add_custom_target(sunsafepoint_cargo_build ALL

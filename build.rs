@@ -2,7 +2,7 @@
 // and gives the shared library the SONAME `libsunsafepoint.so.MAJOR` that C users link
 // against, so a compatible release can replace it without relinking.
 fn main() {
-    println!("cargo:rustc-env=HOST_TRIPLE={}", std::env::var("TARGET").unwrap());
+    println!("cargo:rustc-env=TARGET_TRIPLE={}", std::env::var("TARGET").unwrap());
     let family = std::env::var("CARGO_CFG_TARGET_FAMILY").unwrap_or_default();
     let vendor = std::env::var("CARGO_CFG_TARGET_VENDOR").unwrap_or_default();
     if family.split(',').any(|f| f == "unix") && vendor != "apple" {

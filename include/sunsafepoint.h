@@ -3,10 +3,11 @@
  * @brief Sun-safe-pointing attitude guidance (Basilisk sunSafePoint) with a C ABI.
  *
  * Units: rad, rad/s, rad/s^2. Vectors ending in _B are in body-frame components; X_BR is
- * B relative to R. Attitudes are MRPs with |sigma| <= 1. Every function returns
- * SUNSAFEPOINT_STATUS_OK (0) or one of the SUNSAFEPOINT_STATUS_* error codes below, and on
- * an error writes nothing. Functions neither allocate nor keep global state: separate
- * configs may be used from separate threads.
+ * B relative to R. Attitudes are MRPs with |sigma| <= 1. SunSafePoint_reset and the update
+ * functions return SUNSAFEPOINT_STATUS_OK (0) or one of the SUNSAFEPOINT_STATUS_* error
+ * codes below; on an error an update writes nothing, and a reset only marks the config
+ * unusable. Functions neither allocate nor keep global state: separate configs may be used
+ * from separate threads.
  */
 
 #ifndef SUNSAFEPOINT_H
@@ -116,7 +117,8 @@ typedef struct {
    */
   double sunAngleErr;
   /**
-   * [-] Telemetry: unit eigen-axis of the last commanded attitude correction.
+   * [-] Telemetry: unit eigen-axis of the last commanded attitude correction (zero after
+   * a sun heading exactly along `sHatBdyCmd`, where no axis is defined).
    */
   double sunMnvrVec[3];
   /**
@@ -251,7 +253,8 @@ int32_t SunSafePoint_reset(SunSafePointConfig *config, uint64_t callTime);
  *
  * # Safety
  * Each pointer is NULL or valid for the access its type implies (the config and output
- * writable) and not written by another thread during the call.
+ * writable) and not written by another thread during the call; the output message does
+ * not overlap the config or an input message.
  */
 int32_t SunSafePoint_update(SunSafePointConfig *config,
                             uint64_t callTime,

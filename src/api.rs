@@ -84,7 +84,8 @@ impl SunSafePoint {
         self.sunAngleErr
     }
 
-    /// [-] Unit eigen-axis of the last commanded attitude correction (zero before any).
+    /// [-] Unit eigen-axis of the last commanded attitude correction (zero before any, and
+    /// after a sun heading exactly along the commanded axis).
     pub fn sunMnvrVec(&self) -> Vector3<f64> {
         self.sunMnvrVec
     }

@@ -121,7 +121,8 @@ pub unsafe extern "C" fn SunSafePoint_reset(config: *mut SunSafePointConfig, cal
 ///
 /// # Safety
 /// Each pointer is NULL or valid for the access its type implies (the config and output
-/// writable) and not written by another thread during the call.
+/// writable) and not written by another thread during the call; the output message does
+/// not overlap the config or an input message.
 #[no_mangle]
 pub unsafe extern "C" fn SunSafePoint_update(
     config: *mut SunSafePointConfig,
@@ -132,7 +133,8 @@ pub unsafe extern "C" fn SunSafePoint_update(
 ) -> i32 {
     let _ = callTime;
     let rate = &non_null!(imuInMsg, as_ref).AngVelBody;
-    update_with_rate(config, sunDirectionInMsg, rate, attGuidanceOutMsg)
+    // SAFETY: the caller's guarantees, passed on.
+    unsafe { update_with_rate(config, sunDirectionInMsg, rate, attGuidanceOutMsg) }
 }
 
 /// One guidance update with Basilisk's wiring since release 0.3.1: the body rate comes from
@@ -157,29 +159,8 @@ pub unsafe extern "C" fn SunSafePoint_updateNav(
 ) -> i32 {
     let _ = callTime;
     let rate = &non_null!(imuInMsg, as_ref).omega_BN_B;
-    update_with_rate(config, sunDirectionInMsg, rate, attGuidanceOutMsg)
-}
-
-/// A config edited in place since its reset is refused, not trusted: the guarantees of a
-/// successful update (finite outputs, |sigma_BR| <= 1) rest on what reset left, a unit
-/// `sHatBdyCmd` and `eHat180_B` and valid tuning. A few comparisons, no square root.
-#[allow(clippy::eq_op)]
-fn check_reset_state(config: &SunSafePointConfig) -> Result<(), i32> {
-    // Evaluated without short-circuits, so that the common case costs one branch.
-    let unit = |v: &[f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - 1.0).abs() <= 8.0 * f64::EPSILON;
-    let threshold = |x: f64| (0.0..=f64::MAX).contains(&x);
-    let w = &config.omega_RN_B;
-    // x − x is 0 for finite x and NaN otherwise.
-    let rates_finite = (w[0] - w[0]) + (w[1] - w[1]) + (w[2] - w[2]) + (config.sunAxisSpinRate - config.sunAxisSpinRate) == 0.0;
-    let axes = unit(&config.sHatBdyCmd) & unit(&config.eHat180_B);
-    let tuning = threshold(config.minUnitMag) & threshold(config.smallAngle) & rates_finite;
-    if axes & tuning {
-        Ok(())
-    } else if !axes {
-        Err(SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS)
-    } else {
-        Err(SUNSAFEPOINT_STATUS_INVALID_PARAMETER)
-    }
+    // SAFETY: the caller's guarantees, passed on.
+    unsafe { update_with_rate(config, sunDirectionInMsg, rate, attGuidanceOutMsg) }
 }
 
 /// Reads a message vector one component at a time. Callers typically have just written
@@ -194,8 +175,12 @@ fn load_vector(v: &[f64; 3]) -> Vector3<f64> {
 
 /// The part both update entry points share, once the body rate has been found. Inlined
 /// into each, so that the inputs are read once, straight from the caller's messages.
+///
+/// # Safety
+/// As for the entry points: each pointer is NULL or valid, and the output message does not
+/// overlap the config or an input message.
 #[inline(always)]
-fn update_with_rate(
+unsafe fn update_with_rate(
     config: *mut SunSafePointConfig,
     sunDirectionInMsg: *const NavAttMsgPayload,
     omega_BN_B: &[f64; 3],
@@ -207,10 +192,11 @@ fn update_with_rate(
     if config.resetState != SUNSAFEPOINT_RESET_DONE {
         return SUNSAFEPOINT_STATUS_NOT_RESET;
     }
-    if let Err(status) = check_reset_state(config) {
-        return status;
-    }
-    let module = Module { parameters: config.parameters(), eHat180_B: Vector3::from(config.eHat180_B) };
+    // A config edited in place since its reset is refused, not trusted.
+    let module = match Module::from_reset_state(config.parameters(), Vector3::from(config.eHat180_B)) {
+        Ok(module) => module,
+        Err(error) => return reset_status(error),
+    };
     match guidance::update(&module, &load_vector(sun), &load_vector(omega_BN_B)) {
         Ok(update) => {
             let g = &update.guidance;

@@ -43,12 +43,24 @@ pub struct Parameters {
 }
 
 /// What [`reset`] derives from valid [`Parameters`]: the module's state between updates.
+/// Only [`reset`] makes one (the C layer rebuilds it from a config that reset left and
+/// that it has checked), so [`update`]'s guarantees cannot be bypassed from safe Rust.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Module {
+    pub(crate) parameters: Parameters,
+    pub(crate) eHat180_B: Vector3<f64>,
+}
+
+impl Module {
     /// The parameters, with `sHatBdyCmd` normalised to a unit vector.
-    pub parameters: Parameters,
+    pub fn parameters(&self) -> &Parameters {
+        &self.parameters
+    }
+
     /// [-] Unit eigen-axis used when `s ≈ -ŝc` (memo eqs. 8-9).
-    pub eHat180_B: Vector3<f64>,
+    pub fn eHat180_B(&self) -> Vector3<f64> {
+        self.eHat180_B
+    }
 }
 
 /// Why a reset refused its parameters.
@@ -121,15 +133,39 @@ pub fn reset(parameters: &Parameters) -> Result<Module, ResetError> {
 }
 
 fn check_tuning(p: &Parameters) -> Result<(), ResetError> {
-    let threshold_ok = |x: f64| x.is_finite() && x >= 0.0;
-    if threshold_ok(p.minUnitMag)
-        && threshold_ok(p.smallAngle)
-        && all_finite(&[&p.omega_RN_B])
-        && p.sunAxisSpinRate.is_finite()
-    {
+    if tuning_is_valid(p) {
         Ok(())
     } else {
         Err(ResetError::Parameter)
+    }
+}
+
+/// Thresholds non-negative and finite, rates finite. Evaluated without short-circuits, so
+/// that the update path's re-check costs one branch.
+#[inline(always)]
+fn tuning_is_valid(p: &Parameters) -> bool {
+    let threshold = |x: f64| (0.0..=f64::MAX).contains(&x);
+    threshold(p.minUnitMag) & threshold(p.smallAngle) & all_finite(&[&p.omega_RN_B, &Vector3::repeat(p.sunAxisSpinRate)])
+}
+
+impl Module {
+    /// Rebuilds a module from the state a successful reset left in a C config, refusing it
+    /// if it has been edited since into something reset would not leave: `sHatBdyCmd` and
+    /// `eHat180_B` unit and perpendicular (to a few ulps), the tuning valid. The guarantees
+    /// of [`update`] (finite outputs, |σ| ≤ 1) rest on that. A few comparisons, one branch.
+    #[inline(always)]
+    pub(crate) fn from_reset_state(parameters: Parameters, eHat180_B: Vector3<f64>) -> Result<Module, ResetError> {
+        let tolerance = 8.0 * f64::EPSILON;
+        let c = &parameters.sHatBdyCmd;
+        let unit = |v: &Vector3<f64>| (v.norm_squared() - 1.0).abs() <= tolerance;
+        let axes = unit(c) & unit(&eHat180_B) & (c.dot(&eHat180_B).abs() <= tolerance);
+        if axes & tuning_is_valid(&parameters) {
+            Ok(Module { parameters, eHat180_B })
+        } else if axes {
+            Err(ResetError::Parameter)
+        } else {
+            Err(ResetError::CommandedAxis)
+        }
     }
 }
 
@@ -211,12 +247,13 @@ fn attitude_error(module: &Module, s: &Vector3<f64>, n: f64) -> (Vector3<f64>, O
     let d = s.dot(c);
     let cross = s.cross(c); // s × ŝc, the numerator of eq. (1)
     let w = norm_of_small(&cross);
-    let (half, phi) = if d >= 0.0 {
-        let half = n + d;
-        (half, 2.0 * atan_of_ratio(w, half)) // eq. (2)
+    // P = n + d on the d ≥ 0 side, M = n − d on the other: the well-conditioned one.
+    let (p_or_m, phi) = if d >= 0.0 {
+        let p_side = n + d;
+        (p_side, 2.0 * atan_of_ratio(w, p_side)) // eq. (2)
     } else {
-        let half = n - d;
-        (half, (PI_HI - 2.0 * atan_of_ratio(w, half)) + PI_LO) // eq. (2)
+        let m_side = n - d;
+        (m_side, (PI_HI - 2.0 * atan_of_ratio(w, m_side)) + PI_LO) // eq. (2)
     };
 
     if phi < p.smallAngle {
@@ -224,20 +261,26 @@ fn attitude_error(module: &Module, s: &Vector3<f64>, n: f64) -> (Vector3<f64>, O
         return (Vector3::zeros(), None, phi);
     }
     // tan(Φ/4) ≤ 1 on [0, π]; the clamp only removes rounding.
-    let root = (2.0 * n * half).sqrt();
-    let t = if d >= 0.0 { w / (half + root) } else { half / (w + root) }.min(1.0);
-    // §1.2.3, s ≈ −ŝc: ê is the fixed axis of eqs. (8)-(9). Exact opposition has no
-    // cross-product axis at all, so it takes this branch whatever smallAngle is.
-    let eHat = if PI - phi < p.smallAngle || (w == 0.0 && d < 0.0) {
+    let root = (2.0 * n * p_or_m).sqrt();
+    let t = (if d >= 0.0 { w / (p_or_m + root) } else { p_or_m / (w + root) }).min(1.0);
+    let eHat = if PI - phi < p.smallAngle {
+        // §1.2.3, s ≈ −ŝc: ê is the fixed axis of eqs. (8)-(9).
         module.eHat180_B
+    } else if d < 0.0 {
+        // For Φ > π/2 the direction error of a plain cross product grows as 1/sin Φ (within
+        // an ulp of −ŝc it may even round to zero), so the axis comes from one computed with
+        // fused multiply-adds. Only exact opposition leaves no axis: then eqs. (8)-(9) give
+        // it, whatever smallAngle is.
+        let accurate = accurate_cross(s, c);
+        let accurate_norm = norm_of_small(&accurate);
+        if accurate_norm == 0.0 {
+            module.eHat180_B
+        } else {
+            unit_vector(&accurate, accurate_norm) // eq. (1)
+        }
     } else if w == 0.0 {
         // s exactly along ŝc: Φ = 0 and no axis is defined; σ = 0.
         return (Vector3::zeros(), Some(Vector3::zeros()), phi);
-    } else if d < 0.0 {
-        // For Φ > π/2 the direction error of a plain cross product grows as 1/sin Φ, so
-        // the axis comes from one computed with fused multiply-adds.
-        let accurate = accurate_cross(s, c);
-        unit_vector(&accurate, norm_of_small(&accurate)) // eq. (1)
     } else {
         unit_vector(&cross, w) // eq. (1)
     };

@@ -29,8 +29,8 @@ fn memo_checks_pass_when_called_from_c() {
     let compiler = cc::Build::new()
         .cargo_metadata(false)
         .opt_level(0)
-        .host(env!("HOST_TRIPLE"))
-        .target(env!("HOST_TRIPLE"))
+        .host(env!("TARGET_TRIPLE"))
+        .target(env!("TARGET_TRIPLE"))
         .get_compiler();
 
     let mut checks: Vec<PathBuf> = std::fs::read_dir(root.join("c_tests"))

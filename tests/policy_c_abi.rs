@@ -244,8 +244,8 @@ fn run_sequence((mut config, steps): (SunSafePointConfig, Vec<Step>), tally: &Ta
                 let module = guidance::reset(&parameters).expect("the core accepts what the C ABI accepts");
                 ensure(config.resetState == SUNSAFEPOINT_RESET_DONE, || "reset did not mark the config".into())?;
                 ensure(
-                    bits(&Vector3::from(config.sHatBdyCmd)) == bits(&module.parameters.sHatBdyCmd)
-                        && bits(&Vector3::from(config.eHat180_B)) == bits(&module.eHat180_B),
+                    bits(&Vector3::from(config.sHatBdyCmd)) == bits(&module.parameters().sHatBdyCmd)
+                        && bits(&Vector3::from(config.eHat180_B)) == bits(&module.eHat180_B()),
                     || "reset stored a different state than the core derived".into(),
                 )?;
                 ensure(was[3..9] == now[3..9] && was[12..16] == now[12..16], || {

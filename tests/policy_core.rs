@@ -64,17 +64,17 @@ fn check_reset(p: Parameters, tally: &Tally) -> Result<(), TestCaseError> {
     ensure(SunSafePoint::new(p).map(|_| ()) == verdict, || "the Rust API disagrees with the core".into())?;
     let Ok(module) = got else { return Ok(()) };
 
-    let c = module.parameters.sHatBdyCmd;
+    let c = module.parameters().sHatBdyCmd;
     let want = direction(&p.sHatBdyCmd);
     ensure((c - want).amax() <= 4.0 * U, || format!("sHatBdyCmd normalised to {c:?}, want {want:?}"))?;
-    let q = &module.parameters;
+    let q = &module.parameters();
     ensure(
         [q.minUnitMag, q.smallAngle, q.sunAxisSpinRate].map(f64::to_bits)
             == [p.minUnitMag, p.smallAngle, p.sunAxisSpinRate].map(f64::to_bits)
             && bits(&q.omega_RN_B) == bits(&p.omega_RN_B),
         || "reset changed a parameter other than sHatBdyCmd".into(),
     )?;
-    let e = module.eHat180_B;
+    let e = module.eHat180_B();
     ensure((e.norm() - 1.0).abs() <= 4.0 * U && e.dot(&c).abs() <= 4.0 * U, || {
         format!("eHat180_B {e:?} is not a unit vector perpendicular to sHatBdyCmd {c:?}")
     })?;
@@ -82,7 +82,8 @@ fn check_reset(p: Parameters, tally: &Tally) -> Result<(), TestCaseError> {
     ensure(!certain || (e - memo).amax() <= 8.0 * U, || format!("eHat180_B {e:?}, memo eqs. 8-9 give {memo:?}"))?;
     // Usable: with the sun available and no aligned zone, a sun heading 90° from ŝc gives
     // |σ| = tan(π/8).
-    let untuned = Module { parameters: Parameters { minUnitMag: 0.0, smallAngle: 0.0, ..module.parameters }, ..module };
+    let untuned = guidance::reset(&Parameters { minUnitMag: 0.0, smallAngle: 0.0, ..*module.parameters() })
+        .map_err(|e| TestCaseError::fail(format!("reset of the held parameters failed: {e:?}")))?;
     let sigma = guidance::update(&untuned, &c.cross(&e), &Vector3::zeros()).map(|u| u.guidance.sigma_BR);
     let want = (PI / 8.0).tan();
     ensure(sigma.is_ok_and(|s| (s.norm() - want).abs() <= 1e-15), || {
@@ -112,7 +113,7 @@ fn commanded_axis_limit_is_exact() {
             assert_eq!(guidance::reset(&Parameters::new(along(below))), Err(ResetError::CommandedAxis));
             for long in [1e154, 1e200, f64::MAX] {
                 let module = guidance::reset(&Parameters::new(along(long))).expect("a long axis is valid");
-                assert_eq!(bits(&module.parameters.sHatBdyCmd), bits(&along(1.0)), "|sHatBdyCmd| = {long:e}");
+                assert_eq!(bits(&module.parameters().sHatBdyCmd), bits(&along(1.0)), "|sHatBdyCmd| = {long:e}");
             }
         }
     }
@@ -135,7 +136,7 @@ fn check_update((p, sun, rate): (Parameters, Vector3<f64>, Vector3<f64>), tally:
         (Err(a), Err(b)) => ensure(a == b, || "API status differs".into())?,
         _ => return Err(TestCaseError::fail("the Rust API and the core disagree")),
     }
-    let q = &module.parameters;
+    let q = &module.parameters();
     match got {
         Err(error) => {
             ensure(api_state(&api) == before, || "a refused update changed the module".into())?;
@@ -165,7 +166,7 @@ fn check_update((p, sun, rate): (Parameters, Vector3<f64>, Vector3<f64>), tally:
 /// What the policy and the memo say about an accepted update.
 fn check_accepted(module: &Module, sun: &Vector3<f64>, rate: &Vector3<f64>, u: &Update) -> Result<(), TestCaseError> {
     let g = &u.guidance;
-    let q = &module.parameters;
+    let q = &module.parameters();
     ensure(finite(&g.sigma_BR) && finite(&g.omega_BR_B) && finite(&g.omega_RN_B), || format!("{g:?}"))?;
     ensure(sigma_within_unit_ball(&g.sigma_BR), || format!("|sigma_BR| > 1: {:?}", g.sigma_BR))?;
     ensure(g.domega_RN_B == Vector3::zeros(), || "domega_RN_B is not zero (eq. 6)".into())?;
@@ -208,8 +209,8 @@ fn check_accepted(module: &Module, sun: &Vector3<f64>, rate: &Vector3<f64>, u: &
     let t = (phi / 4.0).tan();
     if PI - phi < sa {
         // §1.2.3, opposed: the fixed axis of eqs. (8)-(9).
-        let want = module.eHat180_B * t;
-        ensure(u.sunMnvrVec == Some(module.eHat180_B), || "opposed, yet ê is not eHat180_B".into())?;
+        let want = module.eHat180_B() * t;
+        ensure(u.sunMnvrVec == Some(module.eHat180_B()), || "opposed, yet ê is not eHat180_B".into())?;
         return ensure((g.sigma_BR - want).amax() <= margin, || format!("σ {:?}, want {want:?}", g.sigma_BR));
     }
     // Eqs. (1)-(3). ê is ill-conditioned near 180°, by 1/sin Φ.
@@ -351,7 +352,7 @@ fn sigma_is_invariant_under_positive_scaling() {
             return Ok(());
         }
         let module = guidance::reset(&p).unwrap();
-        let phi = angle(&sun, &module.parameters.sHatBdyCmd);
+        let phi = angle(&sun, &module.parameters().sHatBdyCmd);
         if near_threshold(phi, p.smallAngle, 1e-12) {
             tally.record("skipped: near a branch threshold");
             return Ok(());
@@ -468,7 +469,7 @@ fn aligned_and_opposed_branches_switch_at_small_angle() {
             let u = guidance::update(&module, &sun, &Vector3::zeros()).expect("moderate inputs");
             let phi = if opposed { PI - theta } else { theta };
             let got = u.guidance.sigma_BR;
-            let c = module.parameters.sHatBdyCmd;
+            let c = module.parameters().sHatBdyCmd;
             tally.record(match (opposed, inside) {
                 (false, true) => "aligned: σ = 0",
                 (false, false) => "just outside aligned: eq. (3)",
@@ -515,7 +516,7 @@ fn exact_opposition_is_a_half_turn() {
             let g = guidance::update(&module, &sun, &Vector3::zeros()).expect("finite").guidance;
             tally.record(if exact { "exact: eHat180" } else { "rounded: some perpendicular axis" });
             ensure((g.sigma_BR.norm() - 1.0).abs() <= 8.0 * U, || format!("|σ| = {}", g.sigma_BR.norm()))?;
-            ensure(g.sigma_BR.dot(&module.parameters.sHatBdyCmd).abs() <= 8.0 * U, || "σ not ⊥ ŝc".into())?;
+            ensure(g.sigma_BR.dot(&module.parameters().sHatBdyCmd).abs() <= 8.0 * U, || "σ not ⊥ ŝc".into())?;
             if exact {
                 let (e180, _) = memo_ehat180(&c);
                 ensure((g.sigma_BR - e180).amax() <= 4.0 * U, || format!("σ {:?}, want {e180:?}", g.sigma_BR))?;

@@ -276,7 +276,7 @@ fn settling_time(samples: &[&Sample]) -> Option<f64> {
 }
 
 /// Seeded standard normal variates: SplitMix64 uniforms through the Box-Muller transform,
-/// so runs are repeatable on every platform.
+/// so a seed repeats its run (bit for bit with the same libm, whose ln and cos it uses).
 struct Gaussian {
     state: u64,
 }

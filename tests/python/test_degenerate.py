@@ -115,3 +115,27 @@ def test_min_unit_mag_compares_the_true_norm(library, basilisk, magnitude):
     assert all(abs(a - b) <= BOUND for a, b in zip(ours["omega_RN_B"], (0.6 * SPIN, 0.8 * SPIN, 0.0))), ours
     if magnitude < 1e-160:
         assert theirs["omega_RN_B"] == search  # Basilisk's |s| underflowed to 0: no sun
+
+
+def _random_axes(count, seed):
+    rng = __import__("random").Random(seed)
+    return [tuple(rng.uniform(-2.0, 2.0) for _ in range(3)) for _ in range(count)]
+
+
+@pytest.mark.parametrize("axis", [(-0.6860921894483464, 1.8548294436837736, -0.8764199986644278)]
+                         + _random_axes(40, 7))
+def test_one_ulp_from_opposite_uses_the_true_axis(library, basilisk, axis):
+    # s = -ŝc with one component moved by one ulp: Φ is within about 1e-16 of π, and the
+    # plain cross product often rounds to zero although the exact one is not. The memo's
+    # answer is then σ along the exact s × ŝc, not along ê180.
+    assert library.reset(axis) == STATUS_OK
+    c, _ = library.held_axes()
+    for component in range(3):
+        for direction in (math.inf, -math.inf):
+            s = [-x for x in c]
+            s[component] = math.nextafter(s[component], direction)
+            s = tuple(s)
+            ours, _ = run_both(library, basilisk, s, "nav", sHatBdyCmd=axis)
+            sigma, phi = exact.memo_guidance(s, c)
+            assert exact.vector_error(ours["sigma_BR"], sigma) <= BOUND, (axis, s, ours)
+            assert exact.abs_error(ours["sunAngleErr"], phi) <= BOUND, (axis, s, ours)
