@@ -160,15 +160,20 @@ int main(int argc, char **argv) {
         }
     }
 
-    /* A config edited in place since its reset, so that it no longer holds what reset left. */
+    /* A config edited in place since its reset, so that it no longer holds what reset left
+     * where the update uses it. */
     {
         good_config(&config);
         EXPECT(SunSafePoint_reset(&config, 0) == SUNSAFEPOINT_STATUS_OK, "good reset");
         config.sHatBdyCmd[2] = 2.0;
         expect_refused("sHatBdyCmd edited", &config, one_x, rate, SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS);
         EXPECT(SunSafePoint_reset(&config, 0) == SUNSAFEPOINT_STATUS_OK, "reset after the edit");
+        /* eHat180_B is checked where it is used: with the sun opposite sHatBdyCmd. */
         config.eHat180_B[0] = NAN;
-        expect_refused("eHat180_B edited", &config, one_x, rate, SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS);
+        {
+            const double opposite[3] = {0.0, 0.0, -1.0};
+            expect_refused("eHat180_B edited", &config, opposite, rate, SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS);
+        }
         EXPECT(SunSafePoint_reset(&config, 0) == SUNSAFEPOINT_STATUS_OK, "reset after the edit");
         config.minUnitMag = -1.0;
         expect_refused("minUnitMag edited", &config, one_x, rate, SUNSAFEPOINT_STATUS_INVALID_PARAMETER);

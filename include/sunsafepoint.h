@@ -52,13 +52,17 @@
 
 /**
  * Reset: `sHatBdyCmd` has a NaN or infinite component, or a norm below 0.1. Update: the
- * unit `sHatBdyCmd` or `eHat180_B` that reset left has been edited since (reset again).
+ * unit `sHatBdyCmd` (whenever the sun heading is used) or the unit `eHat180_B`
+ * perpendicular to it (where the 180° axis is used) that reset left has been edited since
+ * (reset again).
  */
 #define SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS 3
 
 /**
  * Reset: `minUnitMag` or `smallAngle` is negative, NaN or infinite, or `omega_RN_B` or
- * `sunAxisSpinRate` is NaN or infinite. Update: one of them has been edited so since reset.
+ * `sunAxisSpinRate` is NaN or infinite. Update: `minUnitMag` or `smallAngle` has been edited
+ * so since reset (rates edited to non-finite values surface as
+ * `SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT` where they are used).
  */
 #define SUNSAFEPOINT_STATUS_INVALID_PARAMETER 4
 
@@ -231,14 +235,14 @@ int32_t SunSafePoint_reset(SunSafePointConfig *config, uint64_t callTime);
  * and the config are left exactly as they were, so the caller can hold the last good
  * command or go to its fault handling.
  *
- * Refused, in this order: a NULL pointer, any argument (`SUNSAFEPOINT_STATUS_NULL_POINTER`);
- * a config not reset successfully, never or not since a failed reset
- * (`SUNSAFEPOINT_STATUS_NOT_RESET`); a config edited in place since its reset so that its
- * state is no longer what reset leaves (`SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`,
- * `SUNSAFEPOINT_STATUS_INVALID_PARAMETER`); a NaN or infinite component of the sun heading
- * (`SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR`) or of the body rate
- * (`SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE`); a result that would not be finite, such as an
- * overflowing rate error (`SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT`).
+ * Refused: a NULL pointer, any argument (`SUNSAFEPOINT_STATUS_NULL_POINTER`); then a config
+ * not reset successfully, never or not since a failed reset
+ * (`SUNSAFEPOINT_STATUS_NOT_RESET`); thresholds edited in place since the reset to invalid
+ * values (`SUNSAFEPOINT_STATUS_INVALID_PARAMETER`); a NaN or infinite component of the sun
+ * heading (`SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR`) or of the body rate
+ * (`SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE`); then, where the update uses them, axes edited
+ * since the reset (`SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`); and a result that would not
+ * be finite, such as an overflowing rate error (`SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT`).
  *
  * On `SUNSAFEPOINT_STATUS_OK` every output component is finite and |sigma_BR| <= 1. The sun
  * heading may have any finite magnitude, subnormal ones included; it counts as available

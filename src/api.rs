@@ -122,6 +122,7 @@ impl core::fmt::Display for UpdateError {
             UpdateError::SunVector => "the sun heading has a NaN or infinite component",
             UpdateError::BodyRate => "the body rate has a NaN or infinite component",
             UpdateError::Output => "the guidance would not be finite",
+            UpdateError::CommandedAxis => "the commanded axis is no longer the unit vector reset left",
         })
     }
 }

@@ -19,10 +19,14 @@ pub const SUNSAFEPOINT_STATUS_NULL_POINTER: i32 = 1;
 /// failed). Nothing was written.
 pub const SUNSAFEPOINT_STATUS_NOT_RESET: i32 = 2;
 /// Reset: `sHatBdyCmd` has a NaN or infinite component, or a norm below 0.1. Update: the
-/// unit `sHatBdyCmd` or `eHat180_B` that reset left has been edited since (reset again).
+/// unit `sHatBdyCmd` (whenever the sun heading is used) or the unit `eHat180_B`
+/// perpendicular to it (where the 180° axis is used) that reset left has been edited since
+/// (reset again).
 pub const SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS: i32 = 3;
 /// Reset: `minUnitMag` or `smallAngle` is negative, NaN or infinite, or `omega_RN_B` or
-/// `sunAxisSpinRate` is NaN or infinite. Update: one of them has been edited so since reset.
+/// `sunAxisSpinRate` is NaN or infinite. Update: `minUnitMag` or `smallAngle` has been edited
+/// so since reset (rates edited to non-finite values surface as
+/// `SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT` where they are used).
 pub const SUNSAFEPOINT_STATUS_INVALID_PARAMETER: i32 = 4;
 /// Update: the sun heading `vehSunPntBdy` has a NaN or infinite component.
 pub const SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR: i32 = 5;
@@ -43,6 +47,7 @@ fn update_status(error: UpdateError) -> i32 {
         UpdateError::SunVector => SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR,
         UpdateError::BodyRate => SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE,
         UpdateError::Output => SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT,
+        UpdateError::CommandedAxis => SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS,
     }
 }
 
@@ -99,14 +104,14 @@ pub unsafe extern "C" fn SunSafePoint_reset(config: *mut SunSafePointConfig, cal
 /// and the config are left exactly as they were, so the caller can hold the last good
 /// command or go to its fault handling.
 ///
-/// Refused, in this order: a NULL pointer, any argument (`SUNSAFEPOINT_STATUS_NULL_POINTER`);
-/// a config not reset successfully, never or not since a failed reset
-/// (`SUNSAFEPOINT_STATUS_NOT_RESET`); a config edited in place since its reset so that its
-/// state is no longer what reset leaves (`SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`,
-/// `SUNSAFEPOINT_STATUS_INVALID_PARAMETER`); a NaN or infinite component of the sun heading
-/// (`SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR`) or of the body rate
-/// (`SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE`); a result that would not be finite, such as an
-/// overflowing rate error (`SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT`).
+/// Refused: a NULL pointer, any argument (`SUNSAFEPOINT_STATUS_NULL_POINTER`); then a config
+/// not reset successfully, never or not since a failed reset
+/// (`SUNSAFEPOINT_STATUS_NOT_RESET`); thresholds edited in place since the reset to invalid
+/// values (`SUNSAFEPOINT_STATUS_INVALID_PARAMETER`); a NaN or infinite component of the sun
+/// heading (`SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR`) or of the body rate
+/// (`SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE`); then, where the update uses them, axes edited
+/// since the reset (`SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`); and a result that would not
+/// be finite, such as an overflowing rate error (`SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT`).
 ///
 /// On `SUNSAFEPOINT_STATUS_OK` every output component is finite and |sigma_BR| <= 1. The sun
 /// heading may have any finite magnitude, subnormal ones included; it counts as available
@@ -192,7 +197,7 @@ unsafe fn update_with_rate(
     if config.resetState != SUNSAFEPOINT_RESET_DONE {
         return SUNSAFEPOINT_STATUS_NOT_RESET;
     }
-    // A config edited in place since its reset is refused, not trusted.
+    // A config edited in place since its reset is checked, not trusted (see `Module`).
     let module = match Module::from_reset_state(config.parameters(), Vector3::from(config.eHat180_B)) {
         Ok(module) => module,
         Err(error) => return reset_status(error),

@@ -82,6 +82,9 @@ pub enum UpdateError {
     BodyRate,
     /// The guidance would not be finite (for example, a rate error that overflows).
     Output,
+    /// The commanded axis, or `eHat180_B` where the update needs it, is no longer the unit
+    /// vector reset left (only a C config edited in place since its reset can do this).
+    CommandedAxis,
 }
 
 /// The attitude guidance of one update (the fields of `AttGuidMsgPayload`).
@@ -132,39 +135,34 @@ pub fn reset(parameters: &Parameters) -> Result<Module, ResetError> {
     })
 }
 
+/// Thresholds non-negative and finite, rates finite.
 fn check_tuning(p: &Parameters) -> Result<(), ResetError> {
-    if tuning_is_valid(p) {
+    let rates = [&p.omega_RN_B, &Vector3::repeat(p.sunAxisSpinRate)];
+    if valid_threshold(p.minUnitMag) & valid_threshold(p.smallAngle) & all_finite(&rates) {
         Ok(())
     } else {
         Err(ResetError::Parameter)
     }
 }
 
-/// Thresholds non-negative and finite, rates finite. Evaluated without short-circuits, so
-/// that the update path's re-check costs one branch.
+/// `minUnitMag` and `smallAngle` must be non-negative and finite.
 #[inline(always)]
-fn tuning_is_valid(p: &Parameters) -> bool {
-    let threshold = |x: f64| (0.0..=f64::MAX).contains(&x);
-    threshold(p.minUnitMag) & threshold(p.smallAngle) & all_finite(&[&p.omega_RN_B, &Vector3::repeat(p.sunAxisSpinRate)])
+fn valid_threshold(x: f64) -> bool {
+    (0.0..=f64::MAX).contains(&x)
 }
 
 impl Module {
-    /// Rebuilds a module from the state a successful reset left in a C config, refusing it
-    /// if it has been edited since into something reset would not leave: `sHatBdyCmd` and
-    /// `eHat180_B` unit and perpendicular (to a few ulps), the tuning valid. The guarantees
-    /// of [`update`] (finite outputs, |σ| ≤ 1) rest on that. A few comparisons, one branch.
+    /// Rebuilds a module from the state a successful reset left in a C config, which may
+    /// have been edited in place since. The thresholds are checked here; the axes where an
+    /// update uses them ([`update`] refuses with [`UpdateError::CommandedAxis`]), and the
+    /// rates through the finiteness of the guidance. So an edit cannot make an update
+    /// succeed with a non-finite value or |σ| > 1.
     #[inline(always)]
     pub(crate) fn from_reset_state(parameters: Parameters, eHat180_B: Vector3<f64>) -> Result<Module, ResetError> {
-        let tolerance = 8.0 * f64::EPSILON;
-        let c = &parameters.sHatBdyCmd;
-        let unit = |v: &Vector3<f64>| (v.norm_squared() - 1.0).abs() <= tolerance;
-        let axes = unit(c) & unit(&eHat180_B) & (c.dot(&eHat180_B).abs() <= tolerance);
-        if axes & tuning_is_valid(&parameters) {
+        if valid_threshold(parameters.minUnitMag) & valid_threshold(parameters.smallAngle) {
             Ok(Module { parameters, eHat180_B })
-        } else if axes {
-            Err(ResetError::Parameter)
         } else {
-            Err(ResetError::CommandedAxis)
+            Err(ResetError::Parameter)
         }
     }
 }
@@ -197,7 +195,7 @@ pub fn update(module: &Module, sun: &Vector3<f64>, omega_BN_B: &Vector3<f64>) ->
 
     // §1.2.2: the heading is used only if its norm exceeds minUnitMag (strictly).
     let result = if n > p.minUnitMag * scale {
-        let (sigma_BR, sunMnvrVec, sunAngleErr) = attitude_error(module, &s, n);
+        let (sigma_BR, sunMnvrVec, sunAngleErr) = attitude_error(module, &s, n)?;
         // Eq. (4): ω_R/N = ŝ θ̇, about the unit sun heading; zero, without a division,
         // in the default case of no spin.
         let omega_RN_B = if p.sunAxisSpinRate == 0.0 { Vector3::zeros() } else { s * (p.sunAxisSpinRate / n) };
@@ -241,12 +239,21 @@ fn rate_errors(sigma_BR: Vector3<f64>, omega_BN_B: &Vector3<f64>, omega_RN_B: Ve
 /// tan(Φ/2) = w/P and tan(Φ/4) = w/(P + √(2nP)) for d ≥ 0;
 /// cot(Φ/2) = w/M and tan(Φ/4) = M/(w + √(2nM)) for d < 0.
 #[inline(always)]
-fn attitude_error(module: &Module, s: &Vector3<f64>, n: f64) -> (Vector3<f64>, Option<Vector3<f64>>, f64) {
+fn attitude_error(
+    module: &Module,
+    s: &Vector3<f64>,
+    n: f64,
+) -> Result<(Vector3<f64>, Option<Vector3<f64>>, f64), UpdateError> {
     let p = &module.parameters;
     let c = &p.sHatBdyCmd;
     let d = s.dot(c);
     let cross = s.cross(c); // s × ŝc, the numerator of eq. (1)
     let w = norm_of_small(&cross);
+    // |s × ŝc|² + (s·ŝc)² = |s|² |ŝc|²: a check, from values at hand, that ŝc is still the
+    // unit vector reset left (the tolerance covers the rounding of all three squares).
+    if !((w * w + d * d - n * n).abs() <= 32.0 * f64::EPSILON * (n * n)) {
+        return Err(UpdateError::CommandedAxis);
+    }
     // P = n + d on the d ≥ 0 side, M = n − d on the other: the well-conditioned one.
     let (p_or_m, phi) = if d >= 0.0 {
         let p_side = n + d;
@@ -258,14 +265,14 @@ fn attitude_error(module: &Module, s: &Vector3<f64>, n: f64) -> (Vector3<f64>, O
 
     if phi < p.smallAngle {
         // §1.2.3, s ≈ ŝc: pointing is good enough, no correction.
-        return (Vector3::zeros(), None, phi);
+        return Ok((Vector3::zeros(), None, phi));
     }
     // tan(Φ/4) ≤ 1 on [0, π]; the clamp only removes rounding.
     let root = (2.0 * n * p_or_m).sqrt();
     let t = (if d >= 0.0 { w / (p_or_m + root) } else { p_or_m / (w + root) }).min(1.0);
     let eHat = if PI - phi < p.smallAngle {
         // §1.2.3, s ≈ −ŝc: ê is the fixed axis of eqs. (8)-(9).
-        module.eHat180_B
+        checked_eHat180(module)?
     } else if d < 0.0 {
         // For Φ > π/2 the direction error of a plain cross product grows as 1/sin Φ (within
         // an ulp of −ŝc it may even round to zero), so the axis comes from one computed with
@@ -274,19 +281,31 @@ fn attitude_error(module: &Module, s: &Vector3<f64>, n: f64) -> (Vector3<f64>, O
         let accurate = accurate_cross(s, c);
         let accurate_norm = norm_of_small(&accurate);
         if accurate_norm == 0.0 {
-            module.eHat180_B
+            checked_eHat180(module)?
         } else {
             unit_vector(&accurate, accurate_norm) // eq. (1)
         }
     } else if w == 0.0 {
         // s exactly along ŝc: Φ = 0 and no axis is defined; σ = 0.
-        return (Vector3::zeros(), Some(Vector3::zeros()), phi);
+        return Ok((Vector3::zeros(), Some(Vector3::zeros()), phi));
     } else {
         unit_vector(&cross, w) // eq. (1)
     };
     let sigma = eHat * t; // eq. (3)
     // For d ≥ 0, Φ ≤ π/2 and |σ| ≤ tan(π/8): only the d < 0 side can round past 1.
-    (if d < 0.0 { onto_principal_set(sigma) } else { sigma }, Some(eHat), phi)
+    Ok((if d < 0.0 { onto_principal_set(sigma) } else { sigma }, Some(eHat), phi))
+}
+
+/// `eHat180_B`, if it is still the unit vector perpendicular to ŝc that eqs. (8)-(9) gave.
+#[inline(always)]
+fn checked_eHat180(module: &Module) -> Result<Vector3<f64>, UpdateError> {
+    let e = module.eHat180_B;
+    let tolerance = 8.0 * f64::EPSILON;
+    if (e.norm_squared() - 1.0).abs() <= tolerance && e.dot(&module.parameters.sHatBdyCmd).abs() <= tolerance {
+        Ok(e)
+    } else {
+        Err(UpdateError::CommandedAxis)
+    }
 }
 
 /// Below this norm a vector's squared norm may underflow: it is rescaled by 2^600 first.
