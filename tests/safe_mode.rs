@@ -51,14 +51,7 @@ fn finds_the_sun_searches_through_the_eclipse_and_reacquires() {
         "within 1° again after the eclipse"
     );
     let summary = sim::summarize(&scenario, &samples);
-    assert!(
-        summary.first_convergence.is_some_and(|t| t <= CONVERGENCE_BOUND),
-        "{summary:?}"
-    );
-    assert!(
-        summary.reconvergence.is_some_and(|t| t <= CONVERGENCE_BOUND),
-        "{summary:?}"
-    );
+    assert_converges_twice(&summary);
 
     let search = Vector3::from(scenario.omega_RN_B);
     let eclipse: Vec<&Sample> = samples.iter().filter(|s| s.eclipse).collect();
@@ -123,14 +116,7 @@ fn with_a_sun_axis_spin_it_ends_spinning_about_the_sun_line() {
     };
     let samples = run(&scenario);
     let summary = sim::summarize(&scenario, &samples);
-    assert!(
-        summary.first_convergence.is_some_and(|t| t <= CONVERGENCE_BOUND),
-        "{summary:?}"
-    );
-    assert!(
-        summary.reconvergence.is_some_and(|t| t <= CONVERGENCE_BOUND),
-        "{summary:?}"
-    );
+    assert_converges_twice(&summary);
     for s in &samples {
         let reference = Vector3::from(s.guidance.omega_RN_B);
         if s.eclipse {
@@ -234,4 +220,10 @@ fn the_figure_is_a_png_with_the_eclipse_shaded() {
         assert_eq!(shaded(scenario.eclipse_start - 20.0, panel), 0.0);
         assert_eq!(shaded(scenario.eclipse_end + 20.0, panel), 0.0);
     }
+}
+
+/// The summary's two convergence times, before and after the eclipse, within the bound.
+fn assert_converges_twice(summary: &sim::Summary) {
+    assert!(summary.first_convergence.is_some_and(|t| t <= CONVERGENCE_BOUND), "{summary:?}");
+    assert!(summary.reconvergence.is_some_and(|t| t <= CONVERGENCE_BOUND), "{summary:?}");
 }
