@@ -8,8 +8,9 @@
 //! Numerics. The memo writes Φ = acos(s·ŝc/|s|) and σ = tan(Φ/4) ê. Evaluated literally,
 //! acos loses half the digits near 0 and π, and |s| over- or underflows for components
 //! beyond about 1e±154. Here instead:
-//! - Where |s|² would over- or underflow, `s` is first scaled by an exact power of two;
-//!   σ, Φ and ê do not depend on |s|, and the availability test uses the true norm.
+//! - `s` is first scaled by an exact power of two, its largest component into [1, 2), so
+//!   nothing over- or underflows; σ, Φ and ê do not depend on |s|, and the availability
+//!   test still compares the true norm.
 //! - For Φ > π/2, where the axis ê grows ill-conditioned, `s × ŝc` is computed with fused
 //!   multiply-add differences of products, accurate to a few ulps of each component.
 //! - Φ and tan(Φ/4) come from half-angle identities of |s|, s·ŝc and |s × ŝc| (see
@@ -43,8 +44,9 @@ pub struct Parameters {
 }
 
 /// What [`reset`] derives from valid [`Parameters`]: the module's state between updates.
-/// Only [`reset`] makes one (the C layer rebuilds it from a config that reset left and
-/// that it has checked), so [`update`]'s guarantees cannot be bypassed from safe Rust.
+/// Only [`reset`] makes one (the C layer rebuilds one from a config that reset left, whose
+/// later edits [`update`] checks where it uses them), so [`update`]'s guarantees cannot be
+/// bypassed from safe Rust.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Module {
     pub(crate) parameters: Parameters,
@@ -60,6 +62,20 @@ impl Module {
     /// [-] Unit eigen-axis used when `s ≈ -ŝc` (memo eqs. 8-9).
     pub fn eHat180_B(&self) -> Vector3<f64> {
         self.eHat180_B
+    }
+
+    /// Rebuilds a module from the state a successful reset left in a C config, which may
+    /// have been edited in place since. The thresholds are checked here; the axes where an
+    /// update uses them ([`update`] refuses with [`UpdateError::CommandedAxis`]), and the
+    /// rates through the finiteness of the guidance. So an edit cannot make an update
+    /// succeed with a non-finite value or |σ| > 1.
+    #[inline(always)]
+    pub(crate) fn from_reset_state(parameters: Parameters, eHat180_B: Vector3<f64>) -> Result<Module, ResetError> {
+        if valid_threshold(parameters.minUnitMag) & valid_threshold(parameters.smallAngle) {
+            Ok(Module { parameters, eHat180_B })
+        } else {
+            Err(ResetError::Parameter)
+        }
     }
 }
 
@@ -151,22 +167,6 @@ fn valid_threshold(x: f64) -> bool {
     (0.0..=f64::MAX).contains(&x)
 }
 
-impl Module {
-    /// Rebuilds a module from the state a successful reset left in a C config, which may
-    /// have been edited in place since. The thresholds are checked here; the axes where an
-    /// update uses them ([`update`] refuses with [`UpdateError::CommandedAxis`]), and the
-    /// rates through the finiteness of the guidance. So an edit cannot make an update
-    /// succeed with a non-finite value or |σ| > 1.
-    #[inline(always)]
-    pub(crate) fn from_reset_state(parameters: Parameters, eHat180_B: Vector3<f64>) -> Result<Module, ResetError> {
-        if valid_threshold(parameters.minUnitMag) & valid_threshold(parameters.smallAngle) {
-            Ok(Module { parameters, eHat180_B })
-        } else {
-            Err(ResetError::Parameter)
-        }
-    }
-}
-
 /// Memo eqs. (8)-(9): ê180 = ŝc × b1 normalised, or ŝc × b2 where ŝc is close to b1.
 fn eigen_axis_180(sHatBdyCmd: &Vector3<f64>) -> Vector3<f64> {
     let with_b1 = sHatBdyCmd.cross(&Vector3::x());
@@ -230,6 +230,9 @@ fn rate_errors(sigma_BR: Vector3<f64>, omega_BN_B: &Vector3<f64>, omega_RN_B: Ve
     }
 }
 
+/// σ_B/R, the eigen-axis ê where one is commanded (`sunMnvrVec`), and Φ (`sunAngleErr`).
+type AttitudeError = (Vector3<f64>, Option<Vector3<f64>>, f64);
+
 /// Eqs. (1)-(3) with the collinear cases of §1.2.3, for a sun heading `s` of norm `n`
 /// (already scaled into a range where its square is safe). Returns σ_B/R, the eigen-axis
 /// ê where one is commanded, and Φ.
@@ -243,7 +246,7 @@ fn attitude_error(
     module: &Module,
     s: &Vector3<f64>,
     n: f64,
-) -> Result<(Vector3<f64>, Option<Vector3<f64>>, f64), UpdateError> {
+) -> Result<AttitudeError, UpdateError> {
     let p = &module.parameters;
     let c = &p.sHatBdyCmd;
     let d = s.dot(c);
@@ -251,7 +254,7 @@ fn attitude_error(
     let w = norm_of_small(&cross);
     // |s × ŝc|² + (s·ŝc)² = |s|² |ŝc|²: a check, from values at hand, that ŝc is still the
     // unit vector reset left (the tolerance covers the rounding of all three squares).
-    if !((w * w + d * d - n * n).abs() <= 32.0 * f64::EPSILON * (n * n)) {
+    if !(0.0..=32.0 * f64::EPSILON * (n * n)).contains(&(w * w + d * d - n * n).abs()) {
         return Err(UpdateError::CommandedAxis);
     }
     // P = n + d on the d ≥ 0 side, M = n − d on the other: the well-conditioned one.
