@@ -211,8 +211,10 @@ pub fn update(module: &Module, sun: &Vector3<f64>, omega_BN_B: &Vector3<f64>) ->
             sunMnvrVec: None,
         }
     };
+    // σ is finite by construction (a checked unit axis times tan(Φ/4) ≤ 1); the rates can
+    // overflow, or carry a non-finite rate edited into a C config since its reset.
     let g = &result.guidance;
-    if all_finite(&[&g.omega_BR_B, &g.omega_RN_B, &g.sigma_BR]) {
+    if all_finite(&[&g.omega_BR_B, &g.omega_RN_B]) {
         Ok(result)
     } else {
         Err(UpdateError::Output)

@@ -1,6 +1,7 @@
 /* ns per update of SunSafePoint_updateNav through the C ABI, against two baselines in the
  * same process on the same precomputed inputs: Basilisk 2.12.1's compiled module and a
- * plain C transcription of the memo's equations. Medians over alternating rounds.
+ * plain C transcription of the memo's equations. Medians over alternating rounds, of the
+ * times and of each round's ratios.
  *
  * usage: bench_update LIBPYTHON BASILISK_SUNSAFEPOINT_SO */
 #define _DEFAULT_SOURCE /* M_PI, clock_gettime */
@@ -183,7 +184,7 @@ static int outputs_agree(Modules *m, const Inputs *in) {
 
 int main(int argc, char **argv) {
     static Inputs inputs[BRANCH_COUNT];
-    static double samples[IMPLEMENTATIONS][ROUNDS], per_input[INPUTS];
+    static double samples[IMPLEMENTATIONS][ROUNDS], ratio_basilisk[ROUNDS], ratio_memo[ROUNDS], per_input[INPUTS];
     Modules m;
     int b, r, w, i, all_ok = 1;
     if (argc != 3) {
@@ -199,7 +200,7 @@ int main(int argc, char **argv) {
     printf("%-8s %13s %10s %8s %15s %15s %14s %14s\n", "branch", IMPLEMENTATION_NAMES[OURS], IMPLEMENTATION_NAMES[BASILISK],
            IMPLEMENTATION_NAMES[MEMO], "ours/basilisk", "ours/memo-C", "ours median*", "ours worst*");
     for (b = 0; b < BRANCH_COUNT; b++) {
-        double med[IMPLEMENTATIONS], input_median, input_worst = 0.0;
+        double med[IMPLEMENTATIONS], vs_basilisk, vs_memo, input_median, input_worst = 0.0;
         if (!configure(&m, &BRANCHES[b]) || !outputs_agree(&m, &inputs[b])) {
             fprintf(stderr, "branch %s: implementations disagree or reset failed\n", BRANCHES[b].name);
             return 1;
@@ -210,6 +211,14 @@ int main(int argc, char **argv) {
                 samples[which][r] = run(&m, which, &inputs[b], 0, INPUTS, REPS);
             }
         }
+        /* The ratios are medians of each round's own ratio: a round runs all three back to
+         * back, so a slow spell of the machine cancels out of it. */
+        for (r = 0; r < ROUNDS; r++) {
+            ratio_basilisk[r] = samples[OURS][r] / samples[BASILISK][r];
+            ratio_memo[r] = samples[OURS][r] / samples[MEMO][r];
+        }
+        vs_basilisk = median(ratio_basilisk, ROUNDS);
+        vs_memo = median(ratio_memo, ROUNDS);
         for (w = 0; w < IMPLEMENTATIONS; w++) med[w] = median(samples[w], ROUNDS);
         /* Per input: the fastest of a few tries of repeated calls on that one input, the
          * tries spread over time so that a burst of machine noise cannot hit them all;
@@ -225,8 +234,8 @@ int main(int argc, char **argv) {
             if (per_input[i] > input_worst) input_worst = per_input[i];
         input_median = median(per_input, INPUTS);
         printf("%-8s %13.1f %10.1f %8.1f %15.3f %15.3f %14.1f %14.1f\n", BRANCHES[b].name, med[OURS], med[BASILISK], med[MEMO],
-               med[OURS] / med[BASILISK], med[OURS] / med[MEMO], input_median, input_worst);
-        if (med[OURS] > 0.4 * med[BASILISK]) all_ok = 0;
+               vs_basilisk, vs_memo, input_median, input_worst);
+        if (vs_basilisk > 0.4) all_ok = 0;
     }
     printf("* per input: fastest of %d spread-out tries of %d calls on one input; median and worst over the %d inputs\n",
            PER_INPUT_TRIES, PER_INPUT_CALLS, INPUTS);
