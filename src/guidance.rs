@@ -191,11 +191,12 @@ pub fn update(module: &Module, sun: &Vector3<f64>, omega_BN_B: &Vector3<f64>) ->
     // only where n ≥ 1 exceeds it anyway.
     let scale = inverse_binade(largest_magnitude(sun));
     let s = sun * scale;
-    let n = s.norm();
+    let n2 = s.norm_squared();
+    let n = n2.sqrt();
 
     // §1.2.2: the heading is used only if its norm exceeds minUnitMag (strictly).
     let result = if n > p.minUnitMag * scale {
-        let (sigma_BR, sunMnvrVec, sunAngleErr) = attitude_error(module, &s, n)?;
+        let (sigma_BR, sunMnvrVec, sunAngleErr) = attitude_error(module, &s, n, n2)?;
         // Eq. (4): ω_R/N = ŝ θ̇, about the unit sun heading; zero, without a division,
         // in the default case of no spin.
         let omega_RN_B = if p.sunAxisSpinRate == 0.0 { Vector3::zeros() } else { s * (p.sunAxisSpinRate / n) };
@@ -235,8 +236,8 @@ fn rate_errors(sigma_BR: Vector3<f64>, omega_BN_B: &Vector3<f64>, omega_RN_B: Ve
 /// σ_B/R, the eigen-axis ê where one is commanded (`sunMnvrVec`), and Φ (`sunAngleErr`).
 type AttitudeError = (Vector3<f64>, Option<Vector3<f64>>, f64);
 
-/// Eqs. (1)-(3) with the collinear cases of §1.2.3, for a sun heading `s` of norm `n`
-/// (already scaled into a range where its square is safe). Returns σ_B/R, the eigen-axis
+/// Eqs. (1)-(3) with the collinear cases of §1.2.3, for a sun heading `s` of norm `n`,
+/// `n2` = n² (already scaled into a range where its square is safe). Returns σ_B/R, the eigen-axis
 /// ê where one is commanded, and Φ.
 ///
 /// With d = s·ŝc = n cos Φ, w = |s × ŝc| = n sin Φ, P = n + d and M = n − d (so P·M = w²),
@@ -248,15 +249,17 @@ fn attitude_error(
     module: &Module,
     s: &Vector3<f64>,
     n: f64,
+    n2: f64,
 ) -> Result<AttitudeError, UpdateError> {
     let p = &module.parameters;
     let c = &p.sHatBdyCmd;
     let d = s.dot(c);
     let cross = s.cross(c); // s × ŝc, the numerator of eq. (1)
-    let w = norm_of_small(&cross);
+    let w2 = cross.norm_squared();
+    let w = if w2 < TINY_NORM * TINY_NORM { norm_of_small(&cross) } else { w2.sqrt() };
     // |s × ŝc|² + (s·ŝc)² = |s|² |ŝc|²: a check, from values at hand, that ŝc is still the
     // unit vector reset left (the tolerance covers the rounding of all three squares).
-    if !(0.0..=32.0 * f64::EPSILON * (n * n)).contains(&(w * w + d * d - n * n).abs()) {
+    if !(0.0..=32.0 * f64::EPSILON * n2).contains(&(w2 + d * d - n2).abs()) {
         return Err(UpdateError::CommandedAxis);
     }
     // P = n + d on the d ≥ 0 side, M = n − d on the other: the well-conditioned one.
