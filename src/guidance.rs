@@ -16,7 +16,8 @@
 //!   but has no cancellation near ±ŝc, where the plain cross product loses its accuracy
 //!   (as 1/sin Φ ulps); |s| ŝc is formed exactly by Dekker's two-product, in plain
 //!   multiplies and adds (no fused multiply-add instruction or library call): three exact
-//!   products, each factor split by clearing its low 27 bits. The same is done on both
+//!   products, each factor split into two halves of at most 26 bits (`split_in_halves`),
+//!   so the products are exact and equal a fused multiply-add's bit for bit. The same is done on both
 //!   sides of 90°, so the axis costs the same instructions on either side. Within about
 //!   1e-14 rad of −ŝc, s × ŝc itself is formed from exact products.
 //! - Φ and tan(Φ/4) come from half-angle identities of |s|, s·ŝc and |s × ŝc| (see
@@ -395,7 +396,7 @@ fn attitude_error(
 /// of the ŝc line at distance |s| from the origin, so u is as short as s is close to that
 /// line, and u × ŝc has no cancellation. λŝc is formed exactly, as a sum of two doubles,
 /// so u is accurate to an ulp of its own size (plus about 2⁻¹⁰⁶ |s| from the last bit of
-/// λ ŝc and of the split products), which leaves ê within a few ulps down to about 1e-14
+/// λ ŝc), which leaves ê within a few ulps down to about 1e-14
 /// rad from −ŝc. The same is done for d ≥ 0, where a plain cross product would do, so that
 /// the axis takes the same instructions on either side.
 #[inline(always)]
@@ -564,21 +565,34 @@ fn difference_of_products(a: f64, b: f64, c: f64, d: f64) -> f64 {
     (ab - cd) + (ab_error - cd_error)
 }
 
-/// `a·b` as `(p, e)` with p = fl(a·b) and p + e = a·b (Dekker's product, which needs no
-/// fused multiply-add, so costs the same on every processor). Each factor is split into a
-/// high part of 26 significant bits, its low bits cleared, and the exact rest of at most 27:
-/// the partial products then have at most 53 bits and are exact, except lo·lo, whose
-/// rounding is below 2⁻¹⁰⁵ |a·b|. Exact as long as nothing underflows.
+/// `a·b` as `(p, e)` with p = fl(a·b) and p + e = a·b exactly, wherever nothing underflows
+/// (Dekker's product, in plain multiplies and adds, so that it costs the same and gives the
+/// same bits on every processor, with or without a fused multiply-add). Each factor is split
+/// into halves of at most 26 significant bits each (`split_in_halves`): every partial product
+/// then has at most 52 bits and is exact, and so is their sum with −p. The result equals
+/// `(a*b, a.mul_add(b, -a*b))` bit for bit.
 #[inline(always)]
 fn two_product(a: f64, b: f64) -> (f64, f64) {
-    let split = |x: f64| {
-        let high = f64::from_bits(x.to_bits() & !((1u64 << 27) - 1));
-        (high, x - high)
-    };
     let p = a * b;
-    let ((a_high, a_low), (b_high, b_low)) = (split(a), split(b));
+    let ((a_high, a_low), (b_high, b_low)) = (split_in_halves(a), split_in_halves(b));
     let e = (((a_high * b_high - p) + a_high * b_low) + a_low * b_high) + a_low * b_low;
     (p, e)
+}
+
+/// Mantissa bits below the high half of `split_in_halves`: 53 − 27 = 26 bits stay above.
+const SPLIT_LOW_BITS: u32 = 27;
+
+/// `x` as `high + low`, exactly, with each half at most 26 significant bits (Veltkamp's
+/// split, done on the bits): `high` is x rounded to its top 26 bits (half away from zero,
+/// by adding half of the cleared range before clearing it; a carry into the exponent is
+/// still the correctly rounded value), so |low| ≤ 2^26 units of x's last place, a number of
+/// at most 26 bits with its sign. Clearing the low 27 bits without rounding would leave a
+/// 27-bit `low`, whose square can need 54 bits.
+#[inline(always)]
+fn split_in_halves(x: f64) -> (f64, f64) {
+    let cleared = (1u64 << SPLIT_LOW_BITS) - 1;
+    let high = f64::from_bits((x.to_bits() + (1u64 << (SPLIT_LOW_BITS - 1))) & !cleared);
+    (high, x - high)
 }
 
 /// 2^−e for `largest` in [2^e, 2^(e+1)): the power of two that brings a vector's largest
@@ -630,19 +644,75 @@ mod tests {
         Vector3::new(kahan(a.y, b.z, a.z, b.y), kahan(a.z, b.x, a.x, b.z), kahan(a.x, b.y, a.y, b.x))
     }
 
-    /// Dekker's product without FMA gives the rounding error of a·b exactly: the same as
-    /// a correctly rounded fused multiply-add, for factors of any magnitude whose error term
-    /// does not underflow.
+    /// `x` as `(m, k)` with x = m · 2^k exactly and m odd (or zero), for any finite x.
+    fn mantissa_exponent(x: f64) -> (i128, i32) {
+        let bits = x.to_bits();
+        let biased = ((bits >> 52) & 0x7ff) as i32;
+        let fraction = (bits & ((1 << 52) - 1)) as i128;
+        let (m, k) = if biased == 0 { (fraction, -1074) } else { (fraction | (1 << 52), biased - 1075) };
+        let shift = if m == 0 { 0 } else { m.trailing_zeros() };
+        let m = m >> shift;
+        (if x.is_sign_negative() { -m } else { m }, k + shift as i32)
+    }
+
+    /// A double with a random sign, a random full 52-bit fraction (so the last mantissa bits
+    /// are as often odd as even) and a binary exponent within ±`spread` of 0.
+    fn full_mantissa(state: &mut u64, spread: u64) -> f64 {
+        let fraction = draw_bits(state) >> 12;
+        let exponent = 1023 - spread + draw_bits(state) % (2 * spread + 1);
+        let sign = draw_bits(state) & (1 << 63);
+        f64::from_bits(sign | (exponent << 52) | fraction)
+    }
+
+    fn draw_bits(state: &mut u64) -> u64 {
+        *state ^= *state << 13;
+        *state ^= *state >> 7;
+        *state ^= *state << 17;
+        *state
+    }
+
+    /// Dekker's product with the split into 26-bit halves is exact: p + e equals a·b as an
+    /// integer computation (a·b − p formed in 128-bit integers at the exact product's
+    /// exponent), for factors with full 53-bit mantissas, and e is bit for bit what a
+    /// correctly rounded fused multiply-add gives, so a build may use either.
     // Verifies: SSP-ACC-7, SSP-FS-7
     #[test]
     fn two_product_error_is_exact() {
         let mut state = 0x9E37_79B9_7F4A_7C15u64;
-        for _ in 0..200_000 {
-            let a = (draw(&mut state) - 0.5) * 2f64.powi((draw(&mut state) * 800.0) as i32 - 400);
-            let b = (draw(&mut state) - 0.5) * 2f64.powi((draw(&mut state) * 800.0) as i32 - 400);
+        for _ in 0..400_000 {
+            let a = full_mantissa(&mut state, 300);
+            let b = full_mantissa(&mut state, 300);
             let (p, e) = two_product(a, b);
             assert_eq!(p, a * b);
-            assert_eq!(e, a.mul_add(b, -p), "a = {a:e}, b = {b:e}");
+            let ((ma, ka), (mb, kb), (mp, kp), (me, ke)) =
+                (mantissa_exponent(a), mantissa_exponent(b), mantissa_exponent(p), mantissa_exponent(e));
+            // With odd mantissas, ka + kb is the exact product's last place, and p and e
+            // (where e ≠ 0) are multiples of it.
+            let k = ka + kb;
+            assert!(kp >= k && (me == 0 || ke >= k), "a = {a:e}, b = {b:e}");
+            let exact_remainder = ma * mb - (mp << (kp - k));
+            let e_at_k = if me == 0 { 0 } else { me << (ke - k) };
+            assert_eq!(e_at_k, exact_remainder, "a = {a:e}, b = {b:e}, e = {e:e}");
+            assert_eq!(e.to_bits(), a.mul_add(b, -p).to_bits(), "a = {a:e}, b = {b:e}");
+        }
+    }
+
+    /// The split's halves add up to x exactly and each has at most 26 significant bits,
+    /// also where the rounding carries into the exponent (a fraction of all ones).
+    // Verifies: SSP-ACC-7
+    #[test]
+    fn split_halves_are_exact_and_26_bits_wide() {
+        let significant_bits = |x: f64| {
+            let (m, _) = mantissa_exponent(x);
+            let m = m.unsigned_abs();
+            if m == 0 { 0 } else { 128 - m.leading_zeros() }
+        };
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let all_ones = f64::from_bits(0x3FFF_FFFF_FFFF_FFFF);
+        for x in (0..100_000).map(|_| full_mantissa(&mut state, 300)).chain([all_ones, -all_ones, 1.0, 0.0]) {
+            let (high, low) = split_in_halves(x);
+            assert_eq!(high + low, x);
+            assert!(significant_bits(high) <= 26 && significant_bits(low) <= 26, "{x:e} = {high:e} + {low:e}");
         }
     }
 
