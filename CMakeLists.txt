@@ -103,6 +103,8 @@ if(SUNSAFEPOINT_INSTALL)
 endif()
 
 if(PROJECT_IS_TOP_LEVEL)
+  # sunsafepoint.fmu (FMI 2.0 Co-Simulation); part of `all` only where FMPy's headers are found.
+  add_subdirectory(fmu)
   include(CTest)
   if(BUILD_TESTING)
     add_subdirectory(c_tests)
