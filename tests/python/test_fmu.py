@@ -1,0 +1,679 @@
+"""The FMU (fmu/, docs/fmi.md): sunsafepoint.fmu, FMI 2.0 Co-Simulation, run with FMPy.
+
+The fixture builds the CMake target `sunsafepoint_fmu` (in SUNSAFEPOINT_FMU_BUILD_DIR, by
+default build/fmu, configured there if it is not yet). The oracle is the C library itself,
+through the ctypes binding (bindings.py), driven with the same call sequence: a reset when
+initialization mode is left, then one SunSafePoint_updateNav per communication step on the
+inputs at the step's start. "Identical" means bit for bit.
+"""
+
+import ctypes
+import math
+import os
+import random
+import re
+import shutil
+import struct
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2FMUstate, fmi2Integer, fmi2Real,
+                       fmi2ValueReference)
+from fmpy.validation import validate_fmu
+
+from bindings import CONSTANTS, ROOT, Library
+
+BUILD_DIR = Path(os.environ.get("SUNSAFEPOINT_FMU_BUILD_DIR", ROOT / "build" / "fmu"))
+CARGO_VERSION = re.search(r'^version = "([0-9.]+)"', (ROOT / "Cargo.toml").read_text(), re.M)[1]
+
+FMI_OK, FMI_WARNING, FMI_DISCARD, FMI_ERROR = 0, 1, 2, 3
+STATUS_NONFINITE_SUN_VECTOR = CONSTANTS["SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR"]
+
+PARAMETERS = ("sHatBdyCmd", "minUnitMag", "smallAngle", "omega_RN_B", "sunAxisSpinRate")
+VECTORS = {"sHatBdyCmd", "omega_RN_B"}
+SUN = [f"sunDirectionInMsg.vehSunPntBdy[{i}]" for i in (1, 2, 3)]
+RATE = [f"imuInMsg.omega_BN_B[{i}]" for i in (1, 2, 3)]
+FIELDS = ("sigma_BR", "omega_BR_B", "omega_RN_B", "domega_RN_B")
+MESSAGE = [f"attGuidanceOutMsg.{f}[{i}]" for f in FIELDS for i in (1, 2, 3)]
+REAL_OUTPUTS = MESSAGE + ["sunAngleErr"]
+EXPORTS = sorted("""fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate fmi2FreeInstance
+    fmi2SetupExperiment fmi2EnterInitializationMode fmi2ExitInitializationMode fmi2Terminate fmi2Reset
+    fmi2GetReal fmi2GetInteger fmi2GetBoolean fmi2GetString fmi2SetReal fmi2SetInteger fmi2SetBoolean
+    fmi2SetString fmi2GetFMUstate fmi2SetFMUstate fmi2FreeFMUstate fmi2SerializedFMUstateSize
+    fmi2SerializeFMUstate fmi2DeSerializeFMUstate fmi2GetDirectionalDerivative fmi2SetRealInputDerivatives
+    fmi2GetRealOutputDerivatives fmi2DoStep fmi2CancelStep fmi2GetStatus fmi2GetRealStatus
+    fmi2GetIntegerStatus fmi2GetBooleanStatus fmi2GetStringStatus""".split())
+
+# The memo's nominal case (section 5, c_tests/memo_check.h) and its seven checks.
+NOMINAL = dict(sHatBdyCmd=(0.0, 0.0, 1.0), minUnitMag=0.1, smallAngle=0.01 * math.pi / 180.0,
+               omega_RN_B=(0.0, 0.0, 0.1), sunAxisSpinRate=0.0)
+NOMINAL_OMEGA = (0.01, 0.50, -0.20)
+T8 = math.tan(math.pi / 8.0)
+MEMO_CHECKS = {
+    # name: (parameter changes, s, expected sigma_BR, expected omega_RN_B)
+    "check1_nominal": ({}, (1.0, 0.0, 0.0), (0.0, -T8, 0.0), (0.0, 0.0, 0.0)),
+    "check2_no_sun": ({}, (0.01, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.1)),
+    "check3_aligned": ({}, (0.0, 0.0, 2.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)),
+    "check4_opposed": ({}, (0.0, 0.0, -1.0), (0.0, 1.0, 0.0), (0.0, 0.0, 0.0)),
+    "check5_opposed_b1": ({"sHatBdyCmd": (1.0, 0.0, 0.0)}, (-1.0, 0.0, 0.0), (0.0, 0.0, 1.0), (0.0, 0.0, 0.0)),
+    "check6_no_sun_no_search": ({"omega_RN_B": (0.0, 0.0, 0.0)}, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)),
+    "check7_spin": ({"sunAxisSpinRate": 0.1}, (3.0, 0.0, 0.0), (0.0, -T8, 0.0), (0.1, 0.0, 0.0)),
+}
+
+
+def bits(values):
+    """The IEEE 754 bit patterns of floats, for bit-for-bit comparison (NaN included)."""
+    return [struct.pack("<d", float(v)).hex() for v in values]
+
+
+def start_values(parameters):
+    """FMU variable name -> value for a parameter dict in the C config's terms."""
+    values = {}
+    for name in PARAMETERS:
+        if name in VECTORS:
+            values.update({f"{name}[{i + 1}]": v for i, v in enumerate(parameters[name])})
+        else:
+            values[name] = parameters[name]
+    return values
+
+
+def oracle_output(library):
+    """The C library's output message and sunAngleErr, in REAL_OUTPUTS order."""
+    out = library.output()
+    return [x for field in FIELDS for x in out[field]] + [out["sunAngleErr"]]
+
+
+@pytest.fixture(scope="session")
+def fmu_file():
+    """Builds the CMake target sunsafepoint_fmu and returns the .fmu it writes."""
+    cmake = shutil.which("cmake") or str(Path(sys.executable).parent / "cmake")
+    if not (BUILD_DIR / "CMakeCache.txt").is_file():
+        import fmpy
+
+        headers = Path(fmpy.__file__).parent / "c-code"
+        subprocess.run([cmake, "-S", str(ROOT), "-B", str(BUILD_DIR), "-DCMAKE_BUILD_TYPE=Release",
+                        "-DBUILD_TESTING=OFF", f"-DSUNSAFEPOINT_FMI2_INCLUDE_DIR={headers}"],
+                       check=True, stdout=subprocess.DEVNULL)
+    subprocess.run([cmake, "--build", str(BUILD_DIR), "--target", "sunsafepoint_fmu", "-j2"], check=True,
+                   stdout=subprocess.DEVNULL)
+    path = BUILD_DIR / "sunsafepoint.fmu"
+    assert path.is_file(), f"the target sunsafepoint_fmu did not write {path}"
+    return path
+
+
+@pytest.fixture(scope="session")
+def model(fmu_file):
+    return read_model_description(str(fmu_file))
+
+
+@pytest.fixture(scope="session")
+def unzipped(fmu_file, tmp_path_factory):
+    return extract(str(fmu_file), unzipdir=str(tmp_path_factory.mktemp("fmu")))
+
+
+class Instance:
+    """One FMU instance driven through FMPy's low-level FMU2Slave, with a logger that keeps
+    every message and memory callbacks that count what is allocated and freed."""
+
+    libc = ctypes.CDLL(None)
+    libc.calloc.restype = ctypes.c_void_p
+    libc.calloc.argtypes = [ctypes.c_size_t, ctypes.c_size_t]
+    libc.free.argtypes = [ctypes.c_void_p]
+
+    def __init__(self, model, unzipped, name="sunsafepoint", loggingOn=False):
+        self.model = model
+        self.vr = {v.name: v.valueReference for v in model.modelVariables}
+        self.log = []
+        self.live = set()
+        self.allocations = 0
+
+        def logger(env, instance, status, category, message):
+            self.log.append((instance.decode(), status, category.decode(), message.decode()))
+
+        def allocate(nobj, size):
+            pointer = self.libc.calloc(nobj, size)
+            self.live.add(pointer)
+            self.allocations += 1
+            return pointer
+
+        def free(pointer):
+            if pointer:
+                self.live.remove(pointer)
+            self.libc.free(pointer)
+
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = fmi2CallbackLoggerTYPE(logger)
+        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(allocate)
+        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        self._keep = (logger, allocate, free)
+        self.slave = FMU2Slave(guid=model.guid, unzipDirectory=unzipped,
+                               modelIdentifier=model.coSimulation.modelIdentifier, instanceName=name)
+        self.slave.instantiate(callbacks=self.callbacks, loggingOn=loggingOn)
+        self.c = self.slave.component
+
+    def call(self, function, *args):
+        """An FMI function's status (FMPy raises on fmi2Error; this returns it)."""
+        try:
+            return getattr(self.slave, function)(*args)
+        except FMICallException as error:
+            return error.status
+
+    def set(self, values):
+        names = list(values)
+        self.slave.setReal([self.vr[n] for n in names], [values[n] for n in names])
+
+    def initialize(self, parameters, start_time=0.0):
+        self.slave.setupExperiment(startTime=start_time)
+        self.set(start_values(parameters))
+        self.slave.enterInitializationMode()
+        return self.call("fmi2ExitInitializationMode", self.c)
+
+    def step(self, t, h, s, omega):
+        """Sets the inputs, runs one fmi2DoStep from t over h; returns the step's fmi2Status."""
+        self.set(dict(zip(SUN + RATE, list(s) + list(omega))))
+        return self.call("fmi2DoStep", self.c, t, h, 1)
+
+    def outputs(self):
+        return self.slave.getReal([self.vr[n] for n in REAL_OUTPUTS])
+
+    def status(self):
+        return self.slave.getInteger([self.vr["status"]])[0]
+
+    def free(self):
+        self.slave.freeInstance()
+
+
+def test_fmu_archive_holds_the_model_description_and_a_libc_only_binary(fmu_file, unzipped):
+    """The target writes sunsafepoint.fmu holding exactly modelDescription.xml and
+    binaries/linux64/sunsafepoint.so; the .so needs no library but libc and exports exactly
+    the 34 FMI 2.0 Co-Simulation functions (the library's own symbols stay hidden).
+    Verifies: SSP-FMI-1"""
+    with zipfile.ZipFile(fmu_file) as archive:
+        assert sorted(archive.namelist()) == ["binaries/linux64/sunsafepoint.so", "modelDescription.xml"]
+    so = Path(unzipped) / "binaries" / "linux64" / "sunsafepoint.so"
+    dynamic = subprocess.run(["readelf", "-d", str(so)], check=True, capture_output=True, text=True).stdout
+    assert re.findall(r"\(NEEDED\)\s+Shared library: \[(.+?)\]", dynamic) == ["libc.so.6"]
+    symbols = subprocess.run(["nm", "-D", "--defined-only", str(so)], check=True, capture_output=True,
+                             text=True).stdout.split("\n")
+    exported = sorted(line.split()[2] for line in symbols if len(line.split()) == 3 and line.split()[1] in "TW")
+    assert exported == EXPORTS
+    assert not [line for line in symbols if "SunSafePoint" in line]
+
+
+def test_model_description_is_valid_and_complete(fmu_file, model):
+    """FMPy's validate_fmu finds nothing; the model description declares FMI 2.0
+    Co-Simulation with the capabilities the FMU has, structured names after the module's
+    messages and fields, units declared in UnitDefinitions, a description on every
+    variable, the parameter rule in the model's description, and Cargo.toml's version.
+    Verifies: SSP-FMI-2"""
+    assert validate_fmu(str(fmu_file)) == []
+    assert model.fmiVersion == "2.0" and model.modelExchange is None
+    assert model.variableNamingConvention == "structured"
+    assert model.version == CARGO_VERSION
+    cs = model.coSimulation
+    assert cs.modelIdentifier == "sunsafepoint"
+    assert (cs.canGetAndSetFMUstate, cs.canSerializeFMUstate, cs.providesDirectionalDerivative) == (True, True, False)
+    assert cs.canHandleVariableCommunicationStepSize and not cs.canBeInstantiatedOnlyOncePerProcess
+    assert "fmi2ExitInitializationMode runs SunSafePoint_reset" in model.description
+    assert "call fmi2Reset, set the parameters and initialize again" in model.description
+    units = {u.name for u in model.unitDefinitions}
+    assert {"rad", "rad/s", "rad/s2"} <= units
+    variables = {v.name: v for v in model.modelVariables}
+    parameters = [f"sHatBdyCmd[{i}]" for i in (1, 2, 3)] + ["minUnitMag", "smallAngle"] + \
+        [f"omega_RN_B[{i}]" for i in (1, 2, 3)] + ["sunAxisSpinRate"]
+    assert list(variables) == parameters + SUN + RATE + REAL_OUTPUTS + ["status"]
+    for name in parameters:
+        v = variables[name]
+        assert (v.causality, v.variability, v.initial, v.type) == ("parameter", "fixed", "exact", "Real")
+    for name in SUN + RATE:
+        v = variables[name]
+        assert (v.causality, v.variability, v.start) == ("input", "discrete", "0")
+    for name in REAL_OUTPUTS + ["status"]:
+        v = variables[name]
+        assert (v.causality, v.variability, v.initial) == ("output", "discrete", "calculated")
+    assert variables["status"].type == "Integer"
+    expected_units = {"smallAngle": "rad", "sunAngleErr": "rad", "sunAxisSpinRate": "rad/s"}
+    expected_units.update({n: "rad/s" for n in RATE + [f"omega_RN_B[{i}]" for i in (1, 2, 3)]})
+    expected_units.update({n: "rad/s" for n in MESSAGE if ".omega_" in n})
+    expected_units.update({n: "rad/s2" for n in MESSAGE if ".domega_" in n})
+    for name, v in variables.items():
+        assert v.unit == expected_units.get(name), name
+        assert v.description, name
+    assert [v.start for v in (variables[p] for p in parameters)] == ["0", "0", "1", "0", "0", "0", "0", "0", "0"]
+
+
+@pytest.mark.parametrize("check", sorted(MEMO_CHECKS))
+def test_memo_checks_through_simulate_fmu_match_the_c_library(fmu_file, library, check):
+    """The memo's seven checks (c_tests/check1..check7), run through FMPy's simulate_fmu
+    with input tables over several steps, give outputs identical bit for bit to the C
+    library's (ctypes, same call sequence), and the memo's values within 1e-12.
+    Verifies: SSP-FMI-3"""
+    changes, s, sigma, omega_RN = MEMO_CHECKS[check]
+    parameters = dict(NOMINAL, **changes)
+    h, steps = 0.1, 4
+    times = [k * h for k in range(steps + 1)]
+    signal = np.array([(t, *s, *NOMINAL_OMEGA) for t in times],
+                      dtype=[("time", np.float64)] + [(n, np.float64) for n in SUN + RATE])
+    result = simulate_fmu(str(fmu_file), start_time=0.0, stop_time=steps * h, output_interval=h,
+                          input=signal, start_values=start_values(parameters), output=REAL_OUTPUTS + ["status"])
+    assert list(result["time"]) == times
+    assert library.reset(**parameters) == 0
+    assert bits([result[n][0] for n in REAL_OUTPUTS]) == bits([0.0] * 13) and result["status"][0] == 0
+    for k in range(1, steps + 1):
+        assert library.update(s, NOMINAL_OMEGA, "nav") == 0
+        want = oracle_output(library)
+        assert bits([result[n][k] for n in REAL_OUTPUTS]) == bits(want), f"{check}, step {k}"
+        assert result["status"][k] == 0
+        got = [result[n][k] for n in MESSAGE]
+        memo = list(sigma) + [w - r for w, r in zip(NOMINAL_OMEGA, omega_RN)] + list(omega_RN) + [0.0] * 3
+        assert max(abs(a - b) for a, b in zip(got, memo)) <= 1e-12
+
+
+def test_two_instances_in_one_process_do_not_interfere(model, unzipped):
+    """Two instances of one loaded FMU, with different parameters and inputs, stepped in
+    turn, each give exactly what the same instance gives alone; each instance's memory comes
+    from its environment's allocateMemory and all of it goes back through freeMemory.
+    Verifies: SSP-FMI-4"""
+    second = dict(NOMINAL, sHatBdyCmd=(1.0, 0.0, 0.0), sunAxisSpinRate=0.05)
+    rng = random.Random(4)
+    inputs = [[(tuple(rng.uniform(-1, 1) for _ in range(3)), tuple(rng.uniform(-0.1, 0.1) for _ in range(3)))
+               for _ in range(20)] for _ in range(2)]
+
+    def alone(parameters, sequence):
+        instance = Instance(model, unzipped)
+        assert instance.initialize(parameters) == FMI_OK
+        outputs = []
+        for k, (s, omega) in enumerate(sequence):
+            assert instance.step(k * 0.5, 0.5, s, omega) == FMI_OK
+            outputs.append(bits(instance.outputs()))
+        instance.free()
+        assert not instance.live
+        return outputs
+
+    want = [alone(NOMINAL, inputs[0]), alone(second, inputs[1])]
+    a, b = Instance(model, unzipped, "a"), Instance(model, unzipped, "b")
+    assert a.allocations >= 1 and b.allocations >= 1 and a.live and b.live
+    assert a.initialize(NOMINAL) == FMI_OK and b.initialize(second) == FMI_OK
+    got = [[], []]
+    for k in range(20):
+        for i, instance in ((1, b), (0, a)) if k % 2 else ((0, a), (1, b)):
+            s, omega = inputs[i][k]
+            assert instance.step(k * 0.5, 0.5, s, omega) == FMI_OK
+            got[i].append(bits(instance.outputs()))
+    assert got == want
+    state = a.slave.getFMUstate()
+    assert len(a.live) > 0
+    a.slave.freeFMUstate(state)
+    a.free()
+    b.free()
+    assert not a.live and not b.live
+
+
+NAN_RUN = [((1.0, 0.0, 0.0), NOMINAL_OMEGA)] * 3 + [((math.nan, 0.0, 0.0), NOMINAL_OMEGA)] + \
+    [((0.6, 0.0, 0.8), (0.02, -0.1, 0.3)), ((0.0, 1.0, 0.0), NOMINAL_OMEGA), ((0.01, 0.0, 0.0), (0.0, 0.0, 0.0))]
+
+
+def run_nan_case(model, unzipped):
+    instance = Instance(model, unzipped)
+    assert instance.initialize(NOMINAL) == FMI_OK
+    results = []
+    for k, (s, omega) in enumerate(NAN_RUN):
+        status = instance.step(k * 0.1, 0.1, s, omega)
+        results.append((status, instance.status(), instance.outputs(), list(instance.log)))
+        instance.log.clear()
+    instance.free()
+    return results
+
+
+def test_nan_sun_heading_mid_run_warns_and_matches_the_c_library(model, unzipped, library):
+    """A NaN sun heading mid-run: that fmi2DoStep returns fmi2Warning and logs, as a
+    warning, SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR by name; status is 5; the outputs after
+    every step are identical to the C library's after the same calls (whatever the library's
+    policy writes on that status); and the run goes on with fmi2OK steps.
+    Verifies: SSP-FMI-5"""
+    results = run_nan_case(model, unzipped)
+    assert library.reset(**NOMINAL) == 0
+    for k, ((s, omega), (fmi_status, status, outputs, log)) in enumerate(zip(NAN_RUN, results)):
+        want_status = library.update(s, omega, "nav")
+        assert status == want_status
+        assert bits(outputs) == bits(oracle_output(library)), f"step {k}"
+        if k == 3:
+            assert status == STATUS_NONFINITE_SUN_VECTOR and fmi_status == FMI_WARNING
+            assert len(log) == 1 and log[0][1] == FMI_WARNING and log[0][2] == "logStatusWarning"
+            assert "SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR" in log[0][3]
+        else:
+            assert status == 0 and fmi_status == FMI_OK and log == []
+
+
+def test_nan_sun_heading_gives_the_no_sun_guidance_of_release_1_2(model, unzipped):
+    """Release 1.2.0's policy: an update with a non-finite sun heading and a finite body rate
+    writes the memo's no-sun guidance (sigma_BR = 0, omega_RN_B = the search rate,
+    omega_BR_B = omega_BN_B - search rate, domega_RN_B = 0) with status 5; the FMU shows it.
+    Verifies: SSP-FMI-6"""
+    fmi_status, status, outputs, _ = run_nan_case(model, unzipped)[3]
+    assert (fmi_status, status) == (FMI_WARNING, STATUS_NONFINITE_SUN_VECTOR)
+    search = NOMINAL["omega_RN_B"]
+    want = [0.0] * 3 + [w - r for w, r in zip(NOMINAL_OMEGA, search)] + list(search) + [0.0] * 3
+    assert bits(outputs[:12]) == bits(want)
+
+
+@pytest.mark.parametrize("name, value, status, parameter", [
+    ("sHatBdyCmd", (0.0, 0.0, 0.0), "SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS", "sHatBdyCmd"),
+    ("sHatBdyCmd", (math.nan, 0.0, 1.0), "SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS", "sHatBdyCmd"),
+    ("minUnitMag", -1.0, "SUNSAFEPOINT_STATUS_INVALID_PARAMETER", "minUnitMag"),
+    ("smallAngle", math.nan, "SUNSAFEPOINT_STATUS_INVALID_PARAMETER", "smallAngle"),
+    ("omega_RN_B", (0.0, math.inf, 0.0), "SUNSAFEPOINT_STATUS_INVALID_PARAMETER", "omega_RN_B"),
+    ("sunAxisSpinRate", -math.inf, "SUNSAFEPOINT_STATUS_INVALID_PARAMETER", "sunAxisSpinRate"),
+])
+def test_invalid_parameters_fail_initialization_with_the_status_named(model, unzipped, library, name, value,
+                                                                     status, parameter):
+    """Invalid parameters make fmi2ExitInitializationMode return fmi2Error with an error
+    logged that names the library's status and the parameter; the status output holds the
+    reset's status; stepping is refused; fmi2Reset, valid parameters and a new initialization
+    give a working instance.
+    Verifies: SSP-FMI-7"""
+    instance = Instance(model, unzipped)
+    parameters = dict(NOMINAL, **{name: value})
+    assert instance.initialize(parameters) == FMI_ERROR
+    assert [entry[1:3] for entry in instance.log] == [(FMI_ERROR, "logStatusError")]
+    message = instance.log[0][3]
+    assert status in message and f"check {parameter}" in message, message
+    assert instance.status() == CONSTANTS[status] == library.reset(**parameters)
+    assert instance.call("fmi2DoStep", instance.c, 0.0, 0.1, 1) == FMI_ERROR
+    assert instance.call("fmi2Reset", instance.c) == FMI_OK
+    assert instance.initialize(NOMINAL) == FMI_OK
+    assert instance.step(0.0, 0.1, (1.0, 0.0, 0.0), NOMINAL_OMEGA) == FMI_OK
+    assert abs(instance.outputs()[1] + T8) <= 1e-12
+    instance.free()
+
+
+def test_fmu_state_round_trips_and_continues_identically(model, unzipped):
+    """fmi2GetFMUstate/SetFMUstate, and the serialized form through
+    SerializeFMUstate/DeSerializeFMUstate (into the same and into a fresh instance), restore
+    the whole state: the runs that follow are identical bit for bit, a NaN step included. A
+    serialized state of the wrong size or with a wrong magic number is refused.
+    Verifies: SSP-FMI-8"""
+    rng = random.Random(8)
+    steps = [(tuple(rng.uniform(-1, 1) for _ in range(3)), tuple(rng.uniform(-0.1, 0.1) for _ in range(3)))
+             for _ in range(12)]
+    steps[8] = ((0.0, math.nan, 0.0), steps[8][1])
+    parameters = dict(NOMINAL, sunAxisSpinRate=0.02)
+    a = Instance(model, unzipped)
+    assert a.initialize(parameters) == FMI_OK
+    for k in range(5):
+        a.step(k * 0.1, 0.1, *steps[k])
+    state = a.slave.getFMUstate()
+    serialized = a.slave.serializeFMUstate(state)
+
+    def go_on(instance):
+        out = []
+        for k in range(5, 12):
+            out.append((instance.step(k * 0.1, 0.1, *steps[k]), instance.status(), bits(instance.outputs())))
+        return out
+
+    want = go_on(a)
+    assert [s for s, _, _ in want].count(FMI_WARNING) == 1
+    a.slave.setFMUstate(state)
+    assert go_on(a) == want
+    restored = a.slave.deSerializeFMUstate(serialized)
+    a.slave.setFMUstate(restored)
+    assert go_on(a) == want
+    b = Instance(model, unzipped, "b")  # instantiated, never initialized: the state brings its own phase
+    b_state = b.slave.deSerializeFMUstate(serialized)
+    b.slave.setFMUstate(b_state)
+    assert go_on(b) == want
+    for bad in (serialized[:-1], serialized + b"\0", b"X" + serialized[1:]):
+        assert b.call("deSerializeFMUstate", bad) == FMI_ERROR
+        assert "fmi2DeSerializeFMUstate" in b.log[-1][3]
+        assert b.call("fmi2Reset", b.c) == FMI_OK
+    for instance, states in ((a, (state, restored)), (b, (b_state,))):
+        for s in states:
+            instance.slave.freeFMUstate(s)
+        instance.free()
+        assert not instance.live
+
+
+def test_bad_calls_return_error_and_log(model, unzipped):
+    """Bad calls return fmi2Error (or NULL from fmi2Instantiate), log an error naming the
+    function when there is an instance to log through, and never crash: a NULL component,
+    unknown value references, outputs and fixed parameters set, calls in the wrong state
+    (fmi2DoStep before initialization, a second fmi2ExitInitializationMode), a step from the
+    wrong time or of size <= 0, directional derivatives, foreign FMU states, and a wrong
+    GUID or interface type.
+    Verifies: SSP-FMI-9"""
+    a = Instance(model, unzipped)
+    f = a.slave
+    vr1 = (fmi2ValueReference * 1)(0)
+    real1 = (fmi2Real * 1)(0.0)
+    int1 = (fmi2Integer * 1)(0)
+    for call in (lambda: f.fmi2DoStep(None, 0.0, 0.1, 1), lambda: f.fmi2GetReal(None, vr1, 1, real1),
+                 lambda: f.fmi2SetReal(None, vr1, 1, real1), lambda: f.fmi2EnterInitializationMode(None),
+                 lambda: f.fmi2ExitInitializationMode(None), lambda: f.fmi2Reset(None),
+                 lambda: f.fmi2SetDebugLogging(None, 1, 0, None), lambda: f.fmi2GetFMUstate(None, None),
+                 lambda: f.fmi2Terminate(None)):
+        try:
+            status = call()
+        except FMICallException as error:
+            status = error.status
+        assert status == FMI_ERROR
+    f.fmi2FreeInstance(None)
+
+    def refused(function, *args, says):
+        """Calls `function` on the instance, expects fmi2Error with an error logged, resets."""
+        a.log.clear()
+        assert a.call(function, a.c, *args) == FMI_ERROR, function
+        assert a.log and a.log[-1][1] == FMI_ERROR and says in a.log[-1][3], (function, a.log)
+        assert a.call("fmi2DoStep", a.c, 0.0, 0.1, 1) == FMI_ERROR  # the Error state refuses steps
+        assert a.call("fmi2Reset", a.c) == FMI_OK
+
+    def initialized():
+        assert a.initialize(NOMINAL) == FMI_OK
+
+    refused("fmi2DoStep", 0.0, 0.1, 1, says="fmi2DoStep must not be called in state instantiated")
+    refused("fmi2ExitInitializationMode", says="must not be called in state instantiated")
+    refused("fmi2GetReal", vr1, 1, real1, says="fmi2GetReal must not be called in state instantiated")
+    big = (fmi2ValueReference * 1)(999)
+    refused("fmi2SetReal", big, 1, real1, says="999 is not the value reference of a Real")
+    out_vr = (fmi2ValueReference * 1)(a.vr["attGuidanceOutMsg.sigma_BR[1]"])
+    refused("fmi2SetReal", out_vr, 1, real1, says="is an output")
+    refused("fmi2SetReal", vr1, 1, None, says="NULL")
+    refused("fmi2SetBoolean", vr1, 1, int1, says="not the value reference of a Boolean")
+    initialized()
+    refused("fmi2GetReal", big, 1, real1, says="999 is not the value reference of a Real")
+    initialized()
+    refused("fmi2GetInteger", vr1, 1, int1, says="0 is not the value reference of an Integer")
+    initialized()
+    refused("fmi2SetReal", vr1, 1, real1, says="sHatBdyCmd[1] is fixed after initialization")
+    initialized()
+    status_vr = (fmi2ValueReference * 1)(a.vr["status"])
+    refused("fmi2SetInteger", status_vr, 1, int1, says="status is an output")
+    initialized()
+    refused("fmi2ExitInitializationMode", says="must not be called in state step complete")
+    initialized()
+    refused("fmi2SetupExperiment", 0, 0.0, 0.0, 0, 0.0, says="must not be called in state step complete")
+    initialized()
+    refused("fmi2DoStep", 5.0, 0.1, 1, says="expected a step from t = 0")
+    initialized()
+    refused("fmi2DoStep", 0.0, -0.1, 1, says="of finite size > 0")
+    initialized()
+    refused("fmi2DoStep", 0.0, math.nan, 1, says="of finite size > 0")
+    initialized()
+    refused("fmi2GetDirectionalDerivative", vr1, 1, vr1, 1, real1, real1, says="not provided")
+    initialized()
+    refused("fmi2SetFMUstate", None, says="not an FMU state of this FMU")
+    foreign = (ctypes.c_uint64 * 64)()
+    refused("fmi2SetFMUstate", fmi2FMUstate(ctypes.addressof(foreign)), says="not an FMU state of this FMU")
+    refused("fmi2SetDebugLogging", 1, 1, (ctypes.c_char_p * 1)(b"logNothing"), says="unknown log category")
+    # After all that, the instance still works.
+    initialized()
+    assert a.step(0.0, 0.1, (1.0, 0.0, 0.0), NOMINAL_OMEGA) == FMI_OK
+    assert abs(a.outputs()[1] + T8) <= 1e-12
+    assert a.call("fmi2Terminate", a.c) == FMI_OK
+    refused("fmi2DoStep", 0.1, 0.1, 1, says="must not be called in state terminated")
+    a.free()
+    assert not a.live
+
+    # fmi2Instantiate refuses a wrong GUID and Model Exchange, logging why.
+    for guid, kind, says in (("{00000000-0000-0000-0000-000000000000}", 1, "GUID"),
+                             (model.guid, 0, "Co-Simulation only")):
+        probe = Instance(model, unzipped, "probe")
+        component = probe.slave.fmi2Instantiate(b"other", kind, guid.encode(), b"", ctypes.byref(probe.callbacks),
+                                                0, 0)
+        assert not component
+        assert says in probe.log[-1][3]
+        probe.free()
+
+
+def test_parameters_are_fixed_until_reset_and_steps_may_vary(model, unzipped, library):
+    """Parameters take effect when initialization mode is left and are fixed afterwards:
+    fmi2Reset returns every variable to its start value, and new parameters then apply after
+    the next initialization; variable communication step sizes are accepted, each step
+    running one update, with the output identical to the C library's.
+    Verifies: SSP-FMI-10"""
+    a = Instance(model, unzipped)
+    assert a.initialize(NOMINAL) == FMI_OK
+    params = [a.vr[n] for n in start_values(NOMINAL)]
+    assert list(a.slave.getReal(params)) == list(start_values(NOMINAL).values())
+    assert library.reset(**NOMINAL) == 0
+    t = 0.0
+    for h, s in ((0.1, (1.0, 0.0, 0.0)), (0.25, (0.0, 0.3, 0.4)), (0.05, (0.0, 0.0, 0.05)), (1.5, (1.0, 1.0, 1.0))):
+        assert a.step(t, h, s, NOMINAL_OMEGA) == FMI_OK
+        assert library.update(s, NOMINAL_OMEGA, "nav") == 0
+        assert bits(a.outputs()) == bits(oracle_output(library))
+        t += h
+    assert a.slave.getRealStatus(2) == pytest.approx(1.9)  # fmi2LastSuccessfulTime
+    assert a.call("fmi2Reset", a.c) == FMI_OK
+    a.slave.setupExperiment(startTime=0.0)
+    a.slave.enterInitializationMode()
+    assert list(a.slave.getReal(params)) == [0.0, 0.0, 1.0] + [0.0] * 6  # the start values
+    assert bits(a.slave.getReal([a.vr[n] for n in REAL_OUTPUTS])) == bits([0.0] * 13)
+    changed = dict(NOMINAL, sHatBdyCmd=(1.0, 0.0, 0.0))
+    a.set(start_values(changed))
+    assert a.call("fmi2ExitInitializationMode", a.c) == FMI_OK
+    assert a.step(0.0, 0.1, (-1.0, 0.0, 0.0), NOMINAL_OMEGA) == FMI_OK
+    assert list(a.outputs()[:3]) == [0.0, 0.0, 1.0]  # check 5: opposed to b1
+    a.free()
+
+
+# ---- the main job's safe-mode scenario (examples/safe_mode/sim.rs), simplified ----
+
+INERTIA = (900.0, 800.0, 600.0)
+K_GAIN, P_GAIN, TORQUE_LIMIT = 3.5, 30.0, 0.2
+SAFE_MODE = dict(sHatBdyCmd=(0.0, 0.0, 1.0), minUnitMag=0.1, smallAngle=0.0,
+                 omega_RN_B=(math.radians(0.3), 0.0, 0.0), sunAxisSpinRate=0.0)
+
+
+def cross(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def dot(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def dcm_times(sigma, v):
+    """[BN(sigma)] v = v + (8 [s x]^2 v - 4 (1 - s^2) [s x] v) / (1 + s^2)^2."""
+    s2 = dot(sigma, sigma)
+    sv = cross(sigma, v)
+    ssv = cross(sigma, sv)
+    d = (1.0 + s2) ** 2
+    return tuple(v[i] + (8.0 * ssv[i] - 4.0 * (1.0 - s2) * sv[i]) / d for i in range(3))
+
+
+def derivatives(sigma, omega, torque):
+    s2 = dot(sigma, sigma)
+    so = cross(sigma, omega)
+    sdo = dot(sigma, omega)
+    sigma_dot = tuple(0.25 * ((1.0 - s2) * omega[i] + 2.0 * so[i] + 2.0 * sigma[i] * sdo) for i in range(3))
+    h = tuple(INERTIA[i] * omega[i] for i in range(3))
+    g = cross(omega, h)
+    omega_dot = tuple((torque[i] - g[i]) / INERTIA[i] for i in range(3))
+    return sigma_dot, omega_dot
+
+
+def propagate(sigma, omega, torque, dt):
+    """One RK4 step of the MRP kinematics and Euler's equations, then the shadow-set switch."""
+    def add(x, d, h):
+        return tuple(x[i] + d[i] * h for i in range(3))
+    k1 = derivatives(sigma, omega, torque)
+    k2 = derivatives(add(sigma, k1[0], dt / 2), add(omega, k1[1], dt / 2), torque)
+    k3 = derivatives(add(sigma, k2[0], dt / 2), add(omega, k2[1], dt / 2), torque)
+    k4 = derivatives(add(sigma, k3[0], dt), add(omega, k3[1], dt), torque)
+    sigma = tuple(sigma[i] + (k1[0][i] + 2 * k2[0][i] + 2 * k3[0][i] + k4[0][i]) * dt / 6 for i in range(3))
+    omega = tuple(omega[i] + (k1[1][i] + 2 * k2[1][i] + 2 * k3[1][i] + k4[1][i]) * dt / 6 for i in range(3))
+    s2 = dot(sigma, sigma)
+    if s2 > 1.0:
+        sigma = tuple(-x / s2 for x in sigma)
+    return sigma, omega
+
+
+def control(guidance, omega):
+    """MRP feedback u = -K sigma_BR - P omega_BR + omega x (I omega), each component limited."""
+    g = cross(omega, tuple(INERTIA[i] * omega[i] for i in range(3)))
+    u = (-K_GAIN * guidance[i] - P_GAIN * guidance[3 + i] + g[i] for i in range(3))
+    return tuple(min(max(c, -TORQUE_LIMIT), TORQUE_LIMIT) for c in u)
+
+
+def safe_mode_run(guidance_step, duration=2500.0, period=0.1, substeps=4):
+    """The rigid body in safe mode with a 500 s eclipse: at each flight-software period the
+    sensors (sun heading scaled 0.8, with seeded noise; the body rate) go to `guidance_step`,
+    whose guidance sets the torque held over the period, integrated in `substeps` RK4 steps.
+    Returns the trajectory (t, sigma_BN, omega_BN_B, sun angle) per period."""
+    rng = random.Random(1)
+    sun_N = (-1.0, 0.0, 0.0)
+    sigma, omega = (0.1, 0.2, -0.3), (0.001, -0.01, 0.03)
+    trajectory = []
+    for k in range(int(round(duration / period))):
+        t = k * period
+        sun_B = dcm_times(sigma, sun_N)
+        illumination = 0.0 if 1000.0 <= t < 1500.0 else 0.8
+        heading = tuple(sun_B[i] * illumination + 0.002 * rng.gauss(0.0, 1.0) for i in range(3))
+        guidance = guidance_step(t, period, heading, omega)
+        angle = math.atan2(math.hypot(sun_B[0], sun_B[1]), sun_B[2])
+        trajectory.append((t, sigma, omega, angle))
+        torque = control(guidance, omega)
+        for _ in range(substeps):
+            sigma, omega = propagate(sigma, omega, torque, period / substeps)
+    return trajectory
+
+
+def test_safe_mode_closed_loop_through_the_fmu_matches_the_c_loop(model, unzipped, library, summary):
+    """The main job's safe-mode scenario (rigid body, MRP feedback, 500 s eclipse) with the
+    guidance from the FMU stepped at the flight software's period converges as the C run
+    does (sun within 1 degree and rates below 1e-3 rad/s at the end, the sun reacquired after
+    the eclipse) and its trajectory is identical, bit for bit, to the same loop with the
+    guidance from the C library through ctypes.
+    Verifies: SSP-FMI-11"""
+    instance = Instance(model, unzipped)
+    assert instance.initialize(SAFE_MODE) == FMI_OK
+
+    def through_fmu(t, h, heading, omega):
+        assert instance.step(t, h, heading, omega) == FMI_OK
+        return instance.outputs()
+
+    c_library = Library()
+    assert c_library.reset(**SAFE_MODE) == 0
+
+    def through_c(t, h, heading, omega):
+        assert c_library.update(heading, omega, "nav") == 0
+        return oracle_output(c_library)
+
+    fmu_run = safe_mode_run(through_fmu)
+    c_run = safe_mode_run(through_c)
+    instance.free()
+    assert fmu_run == c_run
+    t, _, omega, angle = fmu_run[-1]
+    assert angle < math.radians(1.0) and math.sqrt(dot(omega, omega)) < 1e-3
+    before = [a for t, _, _, a in fmu_run if 900.0 <= t < 1000.0]
+    assert max(before) < math.radians(1.0)
+    reacquired = next(t for t, _, _, a in fmu_run if t >= 1500.0 and a < math.radians(1.0))
+    summary([f"FMU safe mode: identical to the C loop over {len(fmu_run)} periods; final sun angle "
+             f"{math.degrees(angle):.4f} deg, |omega| {math.sqrt(dot(omega, omega)):.2e} rad/s; "
+             f"within 1 deg {reacquired - 1500.0:.1f} s after the eclipse"])
