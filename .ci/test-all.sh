@@ -7,7 +7,7 @@
 # addon, line coverage of src/ (cargo-tarpaulin), the CMake build with its CTest suite, the
 # C tests again under ASan and UBSan, a short fuzz run, builds and installs the Basilisk
 # extension (basilisk/), and runs the cross-language tests against Basilisk (the
-# extension's among them) with the requirements trace (pytest).
+# extension's among them), the FMU's tests with FMPy, and the requirements trace (pytest).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -49,9 +49,10 @@ cargo tarpaulin --locked --engine llvm --skip-clean --target-dir target/tarpauli
     --include-files 'src/*' --out Stdout --out Json --output-dir target/tarpaulin --fail-under 100 \
     -- --skip memo_checks_pass_when_called_from_c
 
-step "CMake build and CTest (with the install, consumer and ABI tests)"
+step "CMake build and CTest (with the install, consumer and ABI tests, and sunsafepoint.fmu)"
 cmake -S . -B build/test -DCMAKE_BUILD_TYPE=Release > /dev/null
-cmake --build build/test -j2
+# `all` holds the FMU here: its FMI 2.0 headers come from the fmpy in .venv.
+cmake --build build/test -j2 --target all sunsafepoint_fmu
 ctest --test-dir build/test --output-on-failure
 
 step "C tests under AddressSanitizer and UndefinedBehaviorSanitizer"
@@ -66,6 +67,7 @@ step "Basilisk extension (basilisk/): build and install sunsafepoint-bsk"
 .venv/bin/python -m pip install --quiet --disable-pip-version-check --no-build-isolation ./basilisk
 
 step "Cross-language tests against Basilisk 2.12.1 and exact arithmetic, the extension, and the requirements trace (pytest)"
-pytest -q tests/python
+# tests/python/test_fmu.py takes sunsafepoint.fmu from the build above.
+SUNSAFEPOINT_FMU_BUILD_DIR="$PWD/build/test" pytest -q tests/python
 
 step "done"
