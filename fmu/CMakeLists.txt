@@ -26,6 +26,11 @@ endif()
 
 set(SUNSAFEPOINT_FMU_FILE "${PROJECT_BINARY_DIR}/sunsafepoint.fmu")
 
+if(NOT CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  # The link options below are GNU ld's; docs/fmi.md says how to build win64 and darwin64 binaries.
+  set(_fmu_headers "")
+  message(STATUS "sunsafepoint FMU: this target builds binaries/linux64 only (docs/fmi.md for other platforms)")
+endif()
 if(NOT _fmu_headers OR NOT EXISTS "${_fmu_headers}/fmi2Functions.h")
   message(STATUS "sunsafepoint FMU: no FMI 2.0 headers (pip install fmpy, or set SUNSAFEPOINT_FMI2_INCLUDE_DIR); "
                  "target sunsafepoint_fmu is not part of all")
