@@ -338,7 +338,9 @@ def test_two_instances_in_one_process_do_not_interfere(model, unzipped):
 
 
 NAN_RUN = [((1.0, 0.0, 0.0), NOMINAL_OMEGA)] * 3 + [((math.nan, 0.0, 0.0), NOMINAL_OMEGA)] + \
-    [((0.6, 0.0, 0.8), (0.02, -0.1, 0.3)), ((0.0, 1.0, 0.0), NOMINAL_OMEGA), ((0.01, 0.0, 0.0), (0.0, 0.0, 0.0))]
+    [((0.6, 0.0, 0.8), (0.02, -0.1, 0.3)), ((0.0, 1.0, 0.0), (0.0, math.inf, 0.0)),
+     ((0.0, 1.0, 0.0), NOMINAL_OMEGA), ((0.01, 0.0, 0.0), (0.0, 0.0, 0.0))]
+STATUS_NONFINITE_BODY_RATE = CONSTANTS["SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE"]
 
 
 def run_nan_case(model, unzipped):
@@ -357,7 +359,8 @@ def test_nan_sun_heading_mid_run_warns_and_matches_the_c_library(model, unzipped
     """A NaN sun heading mid-run: that fmi2DoStep returns fmi2Warning and logs, as a
     warning, SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR by name; status is 5; the outputs after
     every step are identical to the C library's after the same calls (whatever the library's
-    policy writes on that status); and the run goes on with fmi2OK steps.
+    policy writes on that status); and the run goes on with fmi2OK steps. A step with an
+    infinite body rate, which the library refuses, holds the last guidance bit for bit.
     Verifies: SSP-FMI-5"""
     results = run_nan_case(model, unzipped)
     assert library.reset(**NOMINAL) == 0
@@ -365,12 +368,15 @@ def test_nan_sun_heading_mid_run_warns_and_matches_the_c_library(model, unzipped
         want_status = library.update(s, omega, "nav")
         assert status == want_status
         assert bits(outputs) == bits(oracle_output(library)), f"step {k}"
-        if k == 3:
-            assert status == STATUS_NONFINITE_SUN_VECTOR and fmi_status == FMI_WARNING
+        refused = {3: STATUS_NONFINITE_SUN_VECTOR, 5: STATUS_NONFINITE_BODY_RATE}
+        if k in refused:
+            assert status == refused[k] and fmi_status == FMI_WARNING
             assert len(log) == 1 and log[0][1] == FMI_WARNING and log[0][2] == "logStatusWarning"
-            assert "SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR" in log[0][3]
+            name = {3: "SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR", 5: "SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE"}[k]
+            assert name in log[0][3]
         else:
             assert status == 0 and fmi_status == FMI_OK and log == []
+    assert bits(results[5][2]) == bits(results[4][2])  # the refused step held the guidance
 
 
 def test_nan_sun_heading_gives_the_no_sun_guidance_of_release_1_2(model, unzipped):
