@@ -19,70 +19,13 @@
 #include <string.h>
 
 #include "fmi2Functions.h"
-#include "sunsafepoint.h"
+#include "sunsafepoint_fmu_common.h"
 
 #ifndef SUNSAFEPOINT_FMU_GUID
 #error "SUNSAFEPOINT_FMU_GUID must be defined by the build (fmu/CMakeLists.txt)"
 #endif
 
-/* ---- value references: the order of modelDescription.xml.in ---- */
-enum {
-    VR_SHAT_BDY_CMD = 0,      /* 0..2  parameter sHatBdyCmd[1..3] */
-    VR_MIN_UNIT_MAG = 3,      /* parameter minUnitMag */
-    VR_SMALL_ANGLE = 4,       /* parameter smallAngle [rad] */
-    VR_SEARCH_RATE = 5,       /* 5..7  parameter omega_RN_B[1..3] [rad/s] */
-    VR_SPIN_RATE = 8,         /* parameter sunAxisSpinRate [rad/s] */
-    VR_SUN = 9,               /* 9..11 input sunDirectionInMsg.vehSunPntBdy[1..3] */
-    VR_RATE = 12,             /* 12..14 input imuInMsg.omega_BN_B[1..3] [rad/s] */
-    VR_SIGMA_BR = 15,         /* 15..17 output attGuidanceOutMsg.sigma_BR[1..3] */
-    VR_OMEGA_BR_B = 18,       /* 18..20 output attGuidanceOutMsg.omega_BR_B[1..3] */
-    VR_OMEGA_RN_B = 21,       /* 21..23 output attGuidanceOutMsg.omega_RN_B[1..3] */
-    VR_DOMEGA_RN_B = 24,      /* 24..26 output attGuidanceOutMsg.domega_RN_B[1..3] */
-    VR_SUN_ANGLE_ERR = 27,    /* output sunAngleErr [rad] */
-    VR_REAL_COUNT = 28,
-    VR_STATUS = 28            /* Integer output status */
-};
-
-/* The FMI 2.0 Co-Simulation states this FMU can be in (the standard's state machine;
- * stepInProgress, stepFailed and stepCanceled never occur: fmi2DoStep is synchronous). */
-enum {
-    PHASE_INSTANTIATED = 1 << 0,
-    PHASE_INITIALIZATION = 1 << 1,
-    PHASE_STEP_COMPLETE = 1 << 2,
-    PHASE_TERMINATED = 1 << 3,
-    PHASE_ERROR = 1 << 4
-};
-#define PHASE_ANY_BUT_ERROR (PHASE_INSTANTIATED | PHASE_INITIALIZATION | PHASE_STEP_COMPLETE | PHASE_TERMINATED)
-#define PHASE_ANY (PHASE_ANY_BUT_ERROR | PHASE_ERROR)
-#define PHASE_GETTABLE (PHASE_INITIALIZATION | PHASE_STEP_COMPLETE | PHASE_TERMINATED | PHASE_ERROR)
-
-/* Everything that makes up an instance's FMU state (fmi2GetFMUstate copies it whole). */
-typedef struct {
-    SunSafePointConfig parameters;        /* as set through fmi2SetReal; only the parameter fields */
-    SunSafePointConfig config;            /* the library's, from the last reset */
-    NavAttMsgPayload sunDirectionInMsg;   /* input: vehSunPntBdy */
-    NavAttMsgPayload imuInMsg;            /* input: omega_BN_B */
-    AttGuidMsgPayload attGuidanceOutMsg;  /* output, written by the library only */
-    double time;                          /* [s] current communication point */
-    double stopTime;                      /* [s] valid if stopTimeDefined */
-    int32_t status;                       /* last status of a library call */
-    int32_t phase;                        /* PHASE_* */
-    int32_t stopTimeDefined;
-    int32_t reserved;
-} FmuState;
-
-/* The serialized form: this header, then the FmuState's bytes. */
-#define STATE_MAGIC 0x46505353u /* "SSPF" */
-typedef struct {
-    uint32_t magic;
-    uint32_t libraryVersion;  /* SUNSAFEPOINT_VERSION */
-    uint64_t stateSize;       /* sizeof(FmuState) */
-} SerializedHeader;
-
 #define COMPONENT_MAGIC 0x53535046u
-#define LOG_CATEGORY_COUNT 3
-static const char *const LOG_CATEGORIES[LOG_CATEGORY_COUNT] = {"logStatusWarning", "logStatusError", "logAll"};
-enum { LOG_WARNING = 0, LOG_ERROR = 1, LOG_ALL = 2 };
 
 typedef struct {
     uint32_t magic;            /* COMPONENT_MAGIC while alive */
@@ -93,18 +36,7 @@ typedef struct {
     fmi2Boolean categoryOn[LOG_CATEGORY_COUNT];
 } Component;
 
-typedef struct {
-    uint32_t magic;            /* STATE_MAGIC while alive */
-    FmuState state;
-} SavedState;
-
 /* ---- logging ---- */
-
-#if defined(__GNUC__)
-#define PRINTF_LIKE(f, a) __attribute__((format(printf, f, a)))
-#else
-#define PRINTF_LIKE(f, a)
-#endif
 
 /* Errors and warnings always reach the logger (they explain a return other than fmi2OK);
  * other messages only with debug logging on for their category. The message is formatted
@@ -137,17 +69,6 @@ static fmi2Status fail(Component *c) {
     return fmi2Error;
 }
 
-static const char *phase_name(int32_t phase) {
-    switch (phase) {
-        case PHASE_INSTANTIATED: return "instantiated";
-        case PHASE_INITIALIZATION: return "initialization mode";
-        case PHASE_STEP_COMPLETE: return "step complete";
-        case PHASE_TERMINATED: return "terminated";
-        case PHASE_ERROR: return "error";
-        default: return "unknown";
-    }
-}
-
 /* The component behind `instance`, or NULL (a NULL or foreign pointer, or a freed instance). */
 static Component *component(fmi2Component instance) {
     Component *c = (Component *)instance;
@@ -165,45 +86,6 @@ static int allowed(Component *c, const char *function, int phases) {
 #define COMPONENT_OR_ERROR(c, instance)      \
     Component *c = component(instance);      \
     if (c == NULL) return fmi2Error
-
-/* ---- start values ---- */
-
-/* The start values of modelDescription.xml: the memo's commanded axis b3, every other
- * parameter at Basilisk's default (zero), inputs zero, and an output message of zeros. */
-static void start_state(FmuState *s) {
-    memset(s, 0, sizeof *s);
-    s->parameters.sHatBdyCmd[2] = 1.0;
-    s->phase = PHASE_INSTANTIATED;
-}
-
-/* ---- variables ---- */
-
-static const char *const REAL_NAMES[VR_REAL_COUNT] = {
-    "sHatBdyCmd[1]", "sHatBdyCmd[2]", "sHatBdyCmd[3]", "minUnitMag", "smallAngle",
-    "omega_RN_B[1]", "omega_RN_B[2]", "omega_RN_B[3]", "sunAxisSpinRate",
-    "sunDirectionInMsg.vehSunPntBdy[1]", "sunDirectionInMsg.vehSunPntBdy[2]", "sunDirectionInMsg.vehSunPntBdy[3]",
-    "imuInMsg.omega_BN_B[1]", "imuInMsg.omega_BN_B[2]", "imuInMsg.omega_BN_B[3]",
-    "attGuidanceOutMsg.sigma_BR[1]", "attGuidanceOutMsg.sigma_BR[2]", "attGuidanceOutMsg.sigma_BR[3]",
-    "attGuidanceOutMsg.omega_BR_B[1]", "attGuidanceOutMsg.omega_BR_B[2]", "attGuidanceOutMsg.omega_BR_B[3]",
-    "attGuidanceOutMsg.omega_RN_B[1]", "attGuidanceOutMsg.omega_RN_B[2]", "attGuidanceOutMsg.omega_RN_B[3]",
-    "attGuidanceOutMsg.domega_RN_B[1]", "attGuidanceOutMsg.domega_RN_B[2]", "attGuidanceOutMsg.domega_RN_B[3]",
-    "sunAngleErr"};
-
-/* The storage of Real value reference `vr` (< VR_REAL_COUNT). */
-static double *real_slot(FmuState *s, fmi2ValueReference vr) {
-    if (vr < VR_MIN_UNIT_MAG) return &s->parameters.sHatBdyCmd[vr - VR_SHAT_BDY_CMD];
-    if (vr == VR_MIN_UNIT_MAG) return &s->parameters.minUnitMag;
-    if (vr == VR_SMALL_ANGLE) return &s->parameters.smallAngle;
-    if (vr < VR_SPIN_RATE) return &s->parameters.omega_RN_B[vr - VR_SEARCH_RATE];
-    if (vr == VR_SPIN_RATE) return &s->parameters.sunAxisSpinRate;
-    if (vr < VR_RATE) return &s->sunDirectionInMsg.vehSunPntBdy[vr - VR_SUN];
-    if (vr < VR_SIGMA_BR) return &s->imuInMsg.omega_BN_B[vr - VR_RATE];
-    if (vr < VR_OMEGA_BR_B) return &s->attGuidanceOutMsg.sigma_BR[vr - VR_SIGMA_BR];
-    if (vr < VR_OMEGA_RN_B) return &s->attGuidanceOutMsg.omega_BR_B[vr - VR_OMEGA_BR_B];
-    if (vr < VR_DOMEGA_RN_B) return &s->attGuidanceOutMsg.omega_RN_B[vr - VR_OMEGA_RN_B];
-    if (vr < VR_SUN_ANGLE_ERR) return &s->attGuidanceOutMsg.domega_RN_B[vr - VR_DOMEGA_RN_B];
-    return &s->config.sunAngleErr;
-}
 
 static int vector_args_ok(Component *c, const char *function, const void *vr, size_t nvr, const void *value) {
     if (nvr > 0 && (vr == NULL || value == NULL)) {
@@ -320,7 +202,7 @@ fmi2Status fmi2SetupExperiment(fmi2Component instance, fmi2Boolean toleranceDefi
     (void)toleranceDefined;
     (void)tolerance;
     if (!allowed(c, "fmi2SetupExperiment", PHASE_INSTANTIATED)) return fmi2Error;
-    if (!(startTime - startTime == 0.0) || (stopTimeDefined && !(stopTime >= startTime && stopTime - stopTime == 0.0))) {
+    if (!is_finite(startTime) || (stopTimeDefined && !(stopTime >= startTime && is_finite(stopTime)))) {
         log_message(c, fmi2Error, LOG_ERROR,
                     "fmi2SetupExperiment: the start time must be finite and the stop time finite and not before it");
         return fail(c);
@@ -338,24 +220,10 @@ fmi2Status fmi2EnterInitializationMode(fmi2Component instance) {
     return fmi2OK;
 }
 
-/* Names the parameter that a refused reset points at (the header's order of checks). */
-static const char *refused_parameter(const SunSafePointConfig *p, int32_t status) {
-    int i;
-    if (status == SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS) return "sHatBdyCmd";
-    if (!(p->minUnitMag >= 0.0 && p->minUnitMag - p->minUnitMag == 0.0)) return "minUnitMag";
-    if (!(p->smallAngle >= 0.0 && p->smallAngle - p->smallAngle == 0.0)) return "smallAngle";
-    for (i = 0; i < 3; i++) {
-        if (!(p->omega_RN_B[i] - p->omega_RN_B[i] == 0.0)) return "omega_RN_B";
-    }
-    return "sunAxisSpinRate";
-}
-
 fmi2Status fmi2ExitInitializationMode(fmi2Component instance) {
     COMPONENT_OR_ERROR(c, instance);
     if (!allowed(c, "fmi2ExitInitializationMode", PHASE_INITIALIZATION)) return fmi2Error;
-    c->state.config = c->state.parameters;
-    c->state.status = SunSafePoint_reset(&c->state.config, 0);
-    if (c->state.status != SUNSAFEPOINT_STATUS_OK) {
+    if (fmu_initialize(&c->state) != SUNSAFEPOINT_STATUS_OK) {
         log_message(c, fmi2Error, LOG_ERROR,
                     "fmi2ExitInitializationMode: SunSafePoint_reset refused the parameters with %s (%d): check %s; "
                     "call fmi2Reset, set valid parameters and initialize again",
@@ -363,7 +231,6 @@ fmi2Status fmi2ExitInitializationMode(fmi2Component instance) {
                     refused_parameter(&c->state.parameters, c->state.status));
         return fail(c);
     }
-    c->state.phase = PHASE_STEP_COMPLETE;
     return fmi2OK;
 }
 
@@ -426,20 +293,14 @@ fmi2Status fmi2GetString(fmi2Component instance, const fmi2ValueReference vr[], 
 fmi2Status fmi2SetReal(fmi2Component instance, const fmi2ValueReference vr[], size_t nvr, const fmi2Real value[]) {
     size_t i;
     COMPONENT_OR_ERROR(c, instance);
-    if (!allowed(c, "fmi2SetReal", PHASE_INSTANTIATED | PHASE_INITIALIZATION | PHASE_STEP_COMPLETE)) return fmi2Error;
+    if (!allowed(c, "fmi2SetReal", PHASE_SETTABLE)) return fmi2Error;
     if (!vector_args_ok(c, "fmi2SetReal", vr, nvr, value)) return fmi2Error;
     /* Check every reference before writing any, so a refused call changes nothing. */
     for (i = 0; i < nvr; i++) {
         if (vr[i] >= VR_REAL_COUNT) return bad_reference(c, "fmi2SetReal", vr[i], "Real");
-        if (vr[i] >= VR_SIGMA_BR) {
-            log_message(c, fmi2Error, LOG_ERROR, "fmi2SetReal: %s is an output and cannot be set", REAL_NAMES[vr[i]]);
-            return fail(c);
-        }
-        if (vr[i] < VR_SUN && c->state.phase == PHASE_STEP_COMPLETE) {
-            log_message(c, fmi2Error, LOG_ERROR,
-                        "fmi2SetReal: the parameter %s is fixed after initialization; call fmi2Reset, set it and "
-                        "initialize again",
-                        REAL_NAMES[vr[i]]);
+        if (real_not_settable(&c->state, vr[i]) != NULL) {
+            log_message(c, fmi2Error, LOG_ERROR, "fmi2SetReal: %s %s", REAL_NAMES[vr[i]],
+                        real_not_settable(&c->state, vr[i]));
             return fail(c);
         }
     }
@@ -450,9 +311,7 @@ fmi2Status fmi2SetReal(fmi2Component instance, const fmi2ValueReference vr[], si
 fmi2Status fmi2SetInteger(fmi2Component instance, const fmi2ValueReference vr[], size_t nvr,
                           const fmi2Integer value[]) {
     COMPONENT_OR_ERROR(c, instance);
-    if (!allowed(c, "fmi2SetInteger", PHASE_INSTANTIATED | PHASE_INITIALIZATION | PHASE_STEP_COMPLETE)) {
-        return fmi2Error;
-    }
+    if (!allowed(c, "fmi2SetInteger", PHASE_SETTABLE)) return fmi2Error;
     if (!vector_args_ok(c, "fmi2SetInteger", vr, nvr, value)) return fmi2Error;
     if (nvr > 0) {
         if (vr[0] == VR_STATUS) {
@@ -467,9 +326,7 @@ fmi2Status fmi2SetInteger(fmi2Component instance, const fmi2ValueReference vr[],
 fmi2Status fmi2SetBoolean(fmi2Component instance, const fmi2ValueReference vr[], size_t nvr,
                           const fmi2Boolean value[]) {
     COMPONENT_OR_ERROR(c, instance);
-    if (!allowed(c, "fmi2SetBoolean", PHASE_INSTANTIATED | PHASE_INITIALIZATION | PHASE_STEP_COMPLETE)) {
-        return fmi2Error;
-    }
+    if (!allowed(c, "fmi2SetBoolean", PHASE_SETTABLE)) return fmi2Error;
     if (!vector_args_ok(c, "fmi2SetBoolean", vr, nvr, value)) return fmi2Error;
     if (nvr > 0) return bad_reference(c, "fmi2SetBoolean", vr[0], "Boolean");
     return fmi2OK;
@@ -477,9 +334,7 @@ fmi2Status fmi2SetBoolean(fmi2Component instance, const fmi2ValueReference vr[],
 
 fmi2Status fmi2SetString(fmi2Component instance, const fmi2ValueReference vr[], size_t nvr, const fmi2String value[]) {
     COMPONENT_OR_ERROR(c, instance);
-    if (!allowed(c, "fmi2SetString", PHASE_INSTANTIATED | PHASE_INITIALIZATION | PHASE_STEP_COMPLETE)) {
-        return fmi2Error;
-    }
+    if (!allowed(c, "fmi2SetString", PHASE_SETTABLE)) return fmi2Error;
     if (!vector_args_ok(c, "fmi2SetString", vr, nvr, value)) return fmi2Error;
     if (nvr > 0) return bad_reference(c, "fmi2SetString", vr[0], "String");
     return fmi2OK;
@@ -558,35 +413,28 @@ fmi2Status fmi2SerializedFMUstateSize(fmi2Component instance, fmi2FMUstate FMUst
         log_message(c, fmi2Error, LOG_ERROR, "fmi2SerializedFMUstateSize: NULL size pointer");
         return fail(c);
     }
-    *size = sizeof(SerializedHeader) + sizeof(FmuState);
+    *size = SERIALIZED_SIZE;
     return fmi2OK;
 }
 
 fmi2Status fmi2SerializeFMUstate(fmi2Component instance, fmi2FMUstate FMUstate, fmi2Byte serializedState[],
                                  size_t size) {
     SavedState *saved;
-    SerializedHeader header;
     COMPONENT_OR_ERROR(c, instance);
     if (!allowed(c, "fmi2SerializeFMUstate", STATE_PHASES)) return fmi2Error;
     saved = saved_state(c, "fmi2SerializeFMUstate", FMUstate);
     if (saved == NULL) return fmi2Error;
-    if (serializedState == NULL || size != sizeof header + sizeof(FmuState)) {
+    if (serializedState == NULL || size != SERIALIZED_SIZE) {
         log_message(c, fmi2Error, LOG_ERROR, "fmi2SerializeFMUstate: a buffer of %lu bytes is needed, got %lu%s",
-                    (unsigned long)(sizeof header + sizeof(FmuState)), (unsigned long)size,
-                    serializedState == NULL ? " (NULL)" : "");
+                    (unsigned long)SERIALIZED_SIZE, (unsigned long)size, serializedState == NULL ? " (NULL)" : "");
         return fail(c);
     }
-    header.magic = STATE_MAGIC;
-    header.libraryVersion = SUNSAFEPOINT_VERSION;
-    header.stateSize = sizeof(FmuState);
-    memcpy(serializedState, &header, sizeof header);
-    memcpy(serializedState + sizeof header, &saved->state, sizeof(FmuState));
+    serialize_state(&saved->state, 2, (unsigned char *)serializedState);
     return fmi2OK;
 }
 
 fmi2Status fmi2DeSerializeFMUstate(fmi2Component instance, const fmi2Byte serializedState[], size_t size,
                                    fmi2FMUstate *FMUstate) {
-    SerializedHeader header;
     FmuState state;
     SavedState *saved;
     COMPONENT_OR_ERROR(c, instance);
@@ -595,19 +443,11 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component instance, const fmi2Byte serial
         log_message(c, fmi2Error, LOG_ERROR, "fmi2DeSerializeFMUstate: NULL argument");
         return fail(c);
     }
-    if (size != sizeof header + sizeof(FmuState)) {
-        log_message(c, fmi2Error, LOG_ERROR, "fmi2DeSerializeFMUstate: %lu bytes, expected %lu", (unsigned long)size,
-                    (unsigned long)(sizeof header + sizeof(FmuState)));
-        return fail(c);
-    }
-    memcpy(&header, serializedState, sizeof header);
-    memcpy(&state, serializedState + sizeof header, sizeof state);
-    if (header.magic != STATE_MAGIC || header.libraryVersion != SUNSAFEPOINT_VERSION ||
-        header.stateSize != sizeof(FmuState) || (state.phase & PHASE_ANY) == 0 ||
-        (state.phase & (state.phase - 1)) != 0) {
+    if (!deserialize_state((const unsigned char *)serializedState, size, 2, &state)) {
         log_message(c, fmi2Error, LOG_ERROR,
-                    "fmi2DeSerializeFMUstate: not a serialized state of this FMU (sunsafepoint %s)",
-                    SUNSAFEPOINT_VERSION_STRING);
+                    "fmi2DeSerializeFMUstate: %lu bytes that are not a serialized state of this FMU (sunsafepoint %s, "
+                    "%lu bytes)",
+                    (unsigned long)size, SUNSAFEPOINT_VERSION_STRING, (unsigned long)SERIALIZED_SIZE);
         return fail(c);
     }
     if (*FMUstate != NULL) {
@@ -665,32 +505,19 @@ fmi2Status fmi2GetRealOutputDerivatives(fmi2Component instance, const fmi2ValueR
     return fail(c);
 }
 
-static double magnitude(double x) { return x < 0.0 ? -x : x; }
-
 fmi2Status fmi2DoStep(fmi2Component instance, fmi2Real currentCommunicationPoint, fmi2Real communicationStepSize,
                       fmi2Boolean noSetFMUStatePriorToCurrentPoint) {
-    double tolerance;
     COMPONENT_OR_ERROR(c, instance);
     (void)noSetFMUStatePriorToCurrentPoint;
     if (!allowed(c, "fmi2DoStep", PHASE_STEP_COMPLETE)) return fmi2Error;
-    tolerance = 1e-9 * (1.0 + magnitude(c->state.time));
-    if (!(communicationStepSize > 0.0 && communicationStepSize - communicationStepSize == 0.0) ||
-        !(magnitude(currentCommunicationPoint - c->state.time) <= tolerance)) {
+    if (!step_ok(&c->state, currentCommunicationPoint, communicationStepSize)) {
         log_message(c, fmi2Error, LOG_ERROR,
-                    "fmi2DoStep: expected a step from t = %.17g of finite size > 0, got t = %.17g, size %.17g",
-                    c->state.time, currentCommunicationPoint, communicationStepSize);
+                    "fmi2DoStep: expected a step from t = %.17g of finite size > 0%s, got t = %.17g, size %.17g",
+                    c->state.time, c->state.stopTimeDefined ? " up to the stop time" : "", currentCommunicationPoint,
+                    communicationStepSize);
         return fail(c);
     }
-    if (c->state.stopTimeDefined && currentCommunicationPoint + communicationStepSize > c->state.stopTime + tolerance) {
-        log_message(c, fmi2Error, LOG_ERROR, "fmi2DoStep: a step to t = %.17g goes past the stop time %.17g",
-                    currentCommunicationPoint + communicationStepSize, c->state.stopTime);
-        return fail(c);
-    }
-    c->state.imuInMsg.timeTag = c->state.sunDirectionInMsg.timeTag = currentCommunicationPoint;
-    c->state.status = SunSafePoint_updateNav(&c->state.config, 0, &c->state.sunDirectionInMsg, &c->state.imuInMsg,
-                                             &c->state.attGuidanceOutMsg);
-    c->state.time = currentCommunicationPoint + communicationStepSize;
-    if (c->state.status != SUNSAFEPOINT_STATUS_OK) {
+    if (fmu_step(&c->state, currentCommunicationPoint, communicationStepSize) != SUNSAFEPOINT_STATUS_OK) {
         log_message(c, fmi2Warning, LOG_WARNING, "fmi2DoStep at t = %.17g: SunSafePoint_updateNav returned %s (%d)",
                     currentCommunicationPoint, SunSafePoint_statusName(c->state.status), (int)c->state.status);
         return fmi2Warning;

@@ -517,7 +517,7 @@ def test_bad_calls_return_error_and_log(model, unzipped):
     initialized()
     refused("fmi2GetInteger", vr1, 1, int1, says="0 is not the value reference of an Integer")
     initialized()
-    refused("fmi2SetReal", vr1, 1, real1, says="sHatBdyCmd[1] is fixed after initialization")
+    refused("fmi2SetReal", vr1, 1, real1, says="sHatBdyCmd[1] is a parameter, fixed after initialization")
     initialized()
     status_vr = (fmi2ValueReference * 1)(a.vr["status"])
     refused("fmi2SetInteger", status_vr, 1, int1, says="status is an output")
