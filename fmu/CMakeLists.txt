@@ -43,40 +43,56 @@ if(NOT _fmu_headers OR NOT EXISTS "${_fmu_headers}/fmi2Functions.h")
 endif()
 message(STATUS "sunsafepoint FMU: FMI 2.0 headers from ${_fmu_headers}")
 
-# The GUID names this modelDescription.xml: a name-based UUID of the template and the version,
-# so it changes whenever the variables or the release do, and not otherwise.
-file(READ "${CMAKE_CURRENT_SOURCE_DIR}/modelDescription.xml.in" _fmu_template)
-string(UUID _fmu_uuid NAMESPACE "6ba7b811-9dad-11d1-80b4-00c04fd430c8"
-       NAME "sunsafepoint-fmu-${PROJECT_VERSION}-${_fmu_template}" TYPE SHA1)
-set(SUNSAFEPOINT_FMU_GUID "{${_fmu_uuid}}")
-set(_fmu_stage "${CMAKE_CURRENT_BINARY_DIR}/stage")
-configure_file("${CMAKE_CURRENT_SOURCE_DIR}/modelDescription.xml.in" "${_fmu_stage}/modelDescription.xml" @ONLY)
+# Builds one FMU: `target` packs `fmu_file` from the shared object of `source`, named after the
+# model identifier, in binaries/<platform>, and the model description made from `template`.
+# The GUID (FMI 3.0: instantiation token) is a name-based UUID of the template and the
+# version, so it changes whenever the variables or the release do, and not otherwise.
+function(sunsafepoint_add_fmu target source template version_script platform fmu_file)
+  file(READ "${CMAKE_CURRENT_SOURCE_DIR}/${template}" _template_text)
+  string(UUID _uuid NAMESPACE "6ba7b811-9dad-11d1-80b4-00c04fd430c8"
+         NAME "sunsafepoint-fmu-${PROJECT_VERSION}-${_template_text}" TYPE SHA1)
+  set(SUNSAFEPOINT_FMU_GUID "{${_uuid}}")
+  set(_stage "${CMAKE_CURRENT_BINARY_DIR}/${target}")
+  configure_file("${CMAKE_CURRENT_SOURCE_DIR}/${template}" "${_stage}/modelDescription.xml" @ONLY)
 
-# The shared object: the FMI functions over the static library, linked with the C runtime only.
-add_library(sunsafepoint_fmu_binary MODULE sunsafepoint_fmu.c)
-target_link_libraries(sunsafepoint_fmu_binary PRIVATE sunsafepoint::static)
-target_include_directories(sunsafepoint_fmu_binary SYSTEM PRIVATE "${_fmu_headers}")
-target_compile_definitions(sunsafepoint_fmu_binary PRIVATE "SUNSAFEPOINT_FMU_GUID=\"${SUNSAFEPOINT_FMU_GUID}\"")
-set_target_properties(sunsafepoint_fmu_binary PROPERTIES
-  OUTPUT_NAME sunsafepoint PREFIX "" SUFFIX ".so"
-  C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
-  C_VISIBILITY_PRESET hidden
-  LIBRARY_OUTPUT_DIRECTORY "${_fmu_stage}/binaries/linux64"
-  LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/sunsafepoint_fmu.map")
-target_compile_options(sunsafepoint_fmu_binary PRIVATE -Wall -Wextra -Wpedantic -Werror)
-target_link_options(sunsafepoint_fmu_binary PRIVATE
-  "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/sunsafepoint_fmu.map"
-  "LINKER:--gc-sections" "LINKER:-z,defs" "LINKER:--as-needed")
+  # The shared object: the FMI functions over the static library, linked with the C runtime only.
+  add_library(${target}_binary MODULE "${source}")
+  target_link_libraries(${target}_binary PRIVATE sunsafepoint::static)
+  target_include_directories(${target}_binary SYSTEM PRIVATE "${_fmu_headers}")
+  target_compile_definitions(${target}_binary PRIVATE "SUNSAFEPOINT_FMU_GUID=\"${SUNSAFEPOINT_FMU_GUID}\"")
+  set_target_properties(${target}_binary PROPERTIES
+    OUTPUT_NAME sunsafepoint PREFIX "" SUFFIX ".so"
+    C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF
+    C_VISIBILITY_PRESET hidden
+    LIBRARY_OUTPUT_DIRECTORY "${_stage}/binaries/${platform}"
+    LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${version_script}")
+  target_compile_options(${target}_binary PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  target_link_options(${target}_binary PRIVATE
+    "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/${version_script}"
+    "LINKER:--gc-sections" "LINKER:-z,defs" "LINKER:--as-needed")
 
-# The archive: modelDescription.xml and binaries/linux64/sunsafepoint.so, with fixed file
-# times so that equal inputs give an equal file.
-add_custom_command(
-  OUTPUT "${SUNSAFEPOINT_FMU_FILE}"
-  COMMAND "${CMAKE_COMMAND}" -E rm -f "${SUNSAFEPOINT_FMU_FILE}"
-  COMMAND "${CMAKE_COMMAND}" -E tar cf "${SUNSAFEPOINT_FMU_FILE}" --format=zip "--mtime=2000-01-01 00:00:00 UTC"
-          modelDescription.xml binaries/linux64/sunsafepoint.so
-  WORKING_DIRECTORY "${_fmu_stage}"
-  DEPENDS sunsafepoint_fmu_binary "${_fmu_stage}/modelDescription.xml"
-  COMMENT "Packing sunsafepoint.fmu (FMI 2.0 Co-Simulation)"
-  VERBATIM)
-add_custom_target(sunsafepoint_fmu ALL DEPENDS "${SUNSAFEPOINT_FMU_FILE}")
+  # The archive, with fixed file times so that equal inputs give an equal file.
+  add_custom_command(
+    OUTPUT "${fmu_file}"
+    COMMAND "${CMAKE_COMMAND}" -E rm -f "${fmu_file}"
+    COMMAND "${CMAKE_COMMAND}" -E tar cf "${fmu_file}" --format=zip "--mtime=2000-01-01 00:00:00 UTC"
+            modelDescription.xml "binaries/${platform}/sunsafepoint.so"
+    WORKING_DIRECTORY "${_stage}"
+    DEPENDS ${target}_binary "${_stage}/modelDescription.xml"
+    COMMENT "Packing ${fmu_file}"
+    VERBATIM)
+  add_custom_target(${target} ALL DEPENDS "${fmu_file}")
+endfunction()
+
+# FMI 2.0 Co-Simulation: sunsafepoint.fmu.
+sunsafepoint_add_fmu(sunsafepoint_fmu sunsafepoint_fmu.c modelDescription.xml.in sunsafepoint_fmu.map
+                     linux64 "${SUNSAFEPOINT_FMU_FILE}")
+
+# FMI 3.0 Co-Simulation from the same sources: sunsafepoint-fmi3.fmu, where the headers hold
+# FMI 3.0's too (FMPy's do).
+if(EXISTS "${_fmu_headers}/fmi3Functions.h")
+  sunsafepoint_add_fmu(sunsafepoint_fmu3 sunsafepoint_fmu3.c modelDescription3.xml.in sunsafepoint_fmu3.map
+                       x86_64-linux "${PROJECT_BINARY_DIR}/sunsafepoint-fmi3.fmu")
+else()
+  message(STATUS "sunsafepoint FMU: no fmi3Functions.h beside fmi2Functions.h; no FMI 3.0 FMU")
+endif()

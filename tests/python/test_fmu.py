@@ -101,10 +101,18 @@ def fmu_file():
         subprocess.run([cmake, "-S", str(ROOT), "-B", str(BUILD_DIR), "-DCMAKE_BUILD_TYPE=Release",
                         "-DBUILD_TESTING=OFF", f"-DSUNSAFEPOINT_FMI2_INCLUDE_DIR={headers}"],
                        check=True, stdout=subprocess.DEVNULL)
-    subprocess.run([cmake, "--build", str(BUILD_DIR), "--target", "sunsafepoint_fmu", "-j2"], check=True,
-                   stdout=subprocess.DEVNULL)
+    subprocess.run([cmake, "--build", str(BUILD_DIR), "--target", "sunsafepoint_fmu", "sunsafepoint_fmu3", "-j2"],
+                   check=True, stdout=subprocess.DEVNULL)
     path = BUILD_DIR / "sunsafepoint.fmu"
     assert path.is_file(), f"the target sunsafepoint_fmu did not write {path}"
+    return path
+
+
+@pytest.fixture(scope="session")
+def fmu3_file(fmu_file):
+    """The FMI 3.0 FMU, which the same build writes (target sunsafepoint_fmu3)."""
+    path = fmu_file.parent / "sunsafepoint-fmi3.fmu"
+    assert path.is_file(), f"the target sunsafepoint_fmu3 did not write {path}"
     return path
 
 
@@ -276,6 +284,11 @@ def test_memo_checks_through_simulate_fmu_match_the_c_library(fmu_file, library,
     with input tables over several steps, give outputs identical bit for bit to the C
     library's (ctypes, same call sequence), and the memo's values within 1e-12.
     Verifies: SSP-FMI-3"""
+    run_memo_check(fmu_file, library, check)
+
+
+def run_memo_check(fmu_file, library, check):
+    """simulate_fmu over four steps of one memo check, compared with the C library."""
     changes, s, sigma, omega_RN = MEMO_CHECKS[check]
     parameters = dict(NOMINAL, **changes)
     h, steps = 0.1, 4
@@ -704,3 +717,146 @@ def test_safe_mode_closed_loop_through_the_fmu_matches_the_c_loop(model, unzippe
     summary([f"FMU safe mode: identical to the C loop over {len(fmu_run)} periods; final sun angle "
              f"{math.degrees(angle):.4f} deg, |omega| {math.sqrt(dot(omega, omega)):.2e} rad/s; "
              f"within 1 deg {reacquired - 1500.0:.1f} s after the eclipse"])
+
+
+# ---- FMI 3.0 Co-Simulation: sunsafepoint-fmi3.fmu, from the same sources ----
+
+class Instance3:
+    """One instance of the FMI 3.0 FMU through FMPy's FMU3Slave, keeping every log message."""
+
+    def __init__(self, model, unzipped, name="sunsafepoint"):
+        from fmpy.fmi3 import FMU3Slave
+
+        self.vr = {v.name: v.valueReference for v in model.modelVariables}
+        self.log = []
+
+        def log_message(env, status, category, message):
+            self.log.append((status, category.decode(), message.decode()))
+
+        self._keep = log_message
+        self.slave = FMU3Slave(guid=model.guid, unzipDirectory=unzipped,
+                               modelIdentifier=model.coSimulation.modelIdentifier, instanceName=name)
+        self.slave.instantiate(logMessage=log_message)
+        self.c = self.slave.component
+
+    def call(self, function, *args):
+        try:
+            return getattr(self.slave, function)(*args)
+        except FMICallException as error:
+            return error.status
+
+    def set(self, values):
+        names = list(values)
+        self.slave.setFloat64([self.vr[n] for n in names], [values[n] for n in names])
+
+    def initialize(self, parameters):
+        self.set(start_values(parameters))
+        self.slave.enterInitializationMode(startTime=0.0)
+        return self.call("fmi3ExitInitializationMode", self.c)
+
+    def step(self, t, h, s, omega):
+        self.set(dict(zip(SUN + RATE, list(s) + list(omega))))
+        flags = [ctypes.c_bool() for _ in range(3)]
+        last = ctypes.c_double()
+        return self.call("fmi3DoStep", self.c, t, h, True, *map(ctypes.byref, flags), ctypes.byref(last))
+
+    def outputs(self):
+        return self.slave.getFloat64([self.vr[n] for n in REAL_OUTPUTS])
+
+    def status(self):
+        return self.slave.getInt32([self.vr["status"]])[0]
+
+
+@pytest.fixture(scope="session")
+def model3(fmu3_file):
+    return read_model_description(str(fmu3_file))
+
+
+@pytest.fixture(scope="session")
+def unzipped3(fmu3_file, tmp_path_factory):
+    return extract(str(fmu3_file), unzipdir=str(tmp_path_factory.mktemp("fmu3")))
+
+
+def test_fmi3_fmu_is_valid_needs_only_libc_and_exports_only_fmi3(fmu3_file, unzipped3, model, model3):
+    """The target sunsafepoint_fmu3 writes sunsafepoint-fmi3.fmu (FMI 3.0 Co-Simulation):
+    modelDescription.xml and binaries/x86_64-linux/sunsafepoint.so, which needs only libc and
+    exports exactly FMI 3.0's functions; validate_fmu finds nothing; the variables are the
+    FMI 2.0 FMU's, with the same value references, causality, variability and units, plus
+    the independent variable time.
+    Verifies: SSP-FMI-13"""
+    from fmpy.fmi3 import _FMU3
+
+    with zipfile.ZipFile(fmu3_file) as archive:
+        assert sorted(archive.namelist()) == ["binaries/x86_64-linux/sunsafepoint.so", "modelDescription.xml"]
+    so = Path(unzipped3) / "binaries" / "x86_64-linux" / "sunsafepoint.so"
+    dynamic = subprocess.run(["readelf", "-d", str(so)], check=True, capture_output=True, text=True).stdout
+    assert re.findall(r"\(NEEDED\)\s+Shared library: \[(.+?)\]", dynamic) == ["libc.so.6"]
+    symbols = subprocess.run(["nm", "-D", "--defined-only", str(so)], check=True, capture_output=True,
+                             text=True).stdout.split("\n")
+    exported = sorted(line.split()[2] for line in symbols if len(line.split()) == 3)
+    assert exported == sorted(name for name in dir(_FMU3) if name.startswith("fmi3"))
+    assert validate_fmu(str(fmu3_file)) == []
+    assert model3.fmiVersion == "3.0" and model3.version == CARGO_VERSION
+    assert model3.variableNamingConvention == "structured"
+    cs = model3.coSimulation
+    assert (cs.canGetAndSetFMUstate, cs.canSerializeFMUstate, cs.hasEventMode) == (True, True, False)
+    assert "fmi3ExitInitializationMode runs SunSafePoint_reset" in model3.description
+    two = {v.name: (v.valueReference, v.causality, v.variability, v.initial, v.unit, v.start)
+           for v in model.modelVariables}
+    three = {v.name: (v.valueReference, v.causality, v.variability, v.initial, v.unit, v.start)
+             for v in model3.modelVariables}
+    assert three.pop("time") == (29, "independent", "continuous", None, "s", None)
+    assert three == two
+
+
+@pytest.mark.parametrize("check", sorted(MEMO_CHECKS))
+def test_fmi3_memo_checks_through_simulate_fmu_match_the_c_library(fmu3_file, library, check):
+    """The memo's seven checks through simulate_fmu with the FMI 3.0 FMU give outputs
+    identical bit for bit to the C library's after the same calls.
+    Verifies: SSP-FMI-14"""
+    run_memo_check(fmu3_file, library, check)
+
+
+def test_fmi3_warnings_errors_and_fmu_state_behave_as_fmi2s(model3, unzipped3, library):
+    """Through FMI 3.0: a NaN sun heading gives fmi3Warning with the status named in the
+    log and the outputs the C library holds; invalid parameters fail
+    fmi3ExitInitializationMode with the status and parameter named, and fmi3Reset recovers;
+    a serialized FMU state continues identically bit for bit in a fresh instance; bad calls
+    (a step before initialization, an unknown value reference, event mode, Model Exchange)
+    return fmi3Error or NULL with a log message.
+    Verifies: SSP-FMI-15"""
+    a = Instance3(model3, unzipped3)
+    bad = dict(NOMINAL, minUnitMag=-1.0)
+    assert a.initialize(bad) == FMI_ERROR
+    assert "SUNSAFEPOINT_STATUS_INVALID_PARAMETER" in a.log[-1][2] and "check minUnitMag" in a.log[-1][2]
+    assert a.status() == library.reset(**bad)
+    assert a.call("fmi3Reset", a.c) == FMI_OK
+    assert a.initialize(NOMINAL) == FMI_OK
+    assert library.reset(**NOMINAL) == 0
+    for k, (s, omega) in enumerate(NAN_RUN[:5]):
+        status = a.step(k * 0.1, 0.1, s, omega)
+        assert a.status() == library.update(s, omega, "nav")
+        assert bits(a.outputs()) == bits(oracle_output(library))
+        assert status == (FMI_WARNING if k == 3 else FMI_OK)
+    assert a.log[-1][:2] == (FMI_WARNING, "logStatusWarning")
+    assert "SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR" in a.log[-1][2]
+    serialized = a.slave.serializeFMUState(a.slave.getFMUState())
+    rest = [(s, omega) for s, omega in NAN_RUN[5:]] * 2
+    want = [(a.step((5 + k) * 0.1, 0.1, s, omega), bits(a.outputs())) for k, (s, omega) in enumerate(rest)]
+    b = Instance3(model3, unzipped3, "b")
+    b.slave.setFMUState(b.slave.deserializeFMUState(serialized))
+    assert [(b.step((5 + k) * 0.1, 0.1, s, omega), bits(b.outputs())) for k, (s, omega) in enumerate(rest)] == want
+    assert b.call("deserializeFMUState", serialized[:-1]) == FMI_ERROR
+    c = Instance3(model3, unzipped3, "c")
+    assert c.step(0.0, 0.1, (1.0, 0.0, 0.0), NOMINAL_OMEGA) == FMI_ERROR
+    assert "fmi3DoStep must not be called in state instantiated" in c.log[-1][2]
+    assert c.call("fmi3Reset", c.c) == FMI_OK
+    assert c.initialize(NOMINAL) == FMI_OK
+    assert c.call("getFloat64", [999]) == FMI_ERROR and "999 is not the value reference" in c.log[-1][2]
+    assert c.call("fmi3Reset", c.c) == FMI_OK and c.initialize(NOMINAL) == FMI_OK
+    assert c.call("fmi3EnterEventMode", c.c) == FMI_ERROR and "hasEventMode" in c.log[-1][2]
+    assert not c.slave.fmi3InstantiateModelExchange(b"me", model3.guid.encode(), b"", False, False, None,
+                                                    c.slave.logMessage)
+    assert "Co-Simulation only" in c.log[-1][2]
+    for instance in (a, b, c):
+        instance.slave.freeInstance()
