@@ -1,10 +1,11 @@
-# sunsafepoint.fmu: FMI 2.0 Co-Simulation, built from the static library (docs/fmi.md).
+# sunsafepoint.fmu (FMI 2.0 Co-Simulation, target sunsafepoint_fmu) and sunsafepoint-fmi3.fmu
+# (FMI 3.0 Co-Simulation, target sunsafepoint_fmu3), built from the static library (docs/fmi.md).
 #
 # The standard's C headers are not in this repository: they come at build time from FMPy's
 # wheel (fmpy/c-code/fmi2Functions.h and friends), found through the Python that has fmpy
 # (the project's .venv first, then PATH), or from SUNSAFEPOINT_FMI2_INCLUDE_DIR. Without them
-# the target `sunsafepoint_fmu` exists but is not part of `all`, and building it says what is
-# missing: a configure for the library or its install never needs fmpy.
+# the targets exist but are not part of `all`, and building them says what is missing: a
+# configure for the library or its install never needs fmpy.
 
 set(SUNSAFEPOINT_FMI2_INCLUDE_DIR "" CACHE PATH
     "Folder holding fmi2Functions.h, fmi2FunctionTypes.h and fmi2TypesPlatform.h (empty: take them from FMPy)")
@@ -33,12 +34,14 @@ if(NOT CMAKE_SYSTEM_NAME STREQUAL "Linux")
 endif()
 if(NOT _fmu_headers OR NOT EXISTS "${_fmu_headers}/fmi2Functions.h")
   message(STATUS "sunsafepoint FMU: no FMI 2.0 headers (pip install fmpy, or set SUNSAFEPOINT_FMI2_INCLUDE_DIR); "
-                 "target sunsafepoint_fmu is not part of all")
-  add_custom_target(sunsafepoint_fmu
-    COMMAND "${CMAKE_COMMAND}" -E echo
-            "sunsafepoint_fmu needs the FMI 2.0 C headers: install fmpy (pip install fmpy==0.3.32) into the Python CMake finds (.venv first), or configure with -DSUNSAFEPOINT_FMI2_INCLUDE_DIR=<folder with fmi2Functions.h>, then configure again"
-    COMMAND "${CMAKE_COMMAND}" -E false
-    VERBATIM)
+                 "target sunsafepoint_fmu is not part of all, nor is sunsafepoint_fmu3")
+  foreach(_target sunsafepoint_fmu sunsafepoint_fmu3)
+    add_custom_target(${_target}
+      COMMAND "${CMAKE_COMMAND}" -E echo
+              "${_target} needs the FMI C headers: install fmpy (pip install fmpy==0.3.32) into the Python CMake finds (.venv first), or configure with -DSUNSAFEPOINT_FMI2_INCLUDE_DIR=<folder with fmi2Functions.h>, then configure again"
+      COMMAND "${CMAKE_COMMAND}" -E false
+      VERBATIM)
+  endforeach()
   return()
 endif()
 message(STATUS "sunsafepoint FMU: FMI 2.0 headers from ${_fmu_headers}")

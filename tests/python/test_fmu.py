@@ -217,8 +217,8 @@ def test_fmu_archive_holds_the_model_description_and_a_libc_only_binary(fmu_file
 
 def test_a_configure_without_fmi_headers_leaves_the_fmu_out_of_all(tmp_path):
     """Configured where no FMI 2.0 headers are found, the project still configures (an
-    install-only build needs no fmpy); `sunsafepoint_fmu` is then not part of `all`, and
-    building it fails with a message saying what to install or set.
+    install-only build needs no fmpy); `sunsafepoint_fmu` and `sunsafepoint_fmu3` are then
+    not part of `all`, and building them fails with a message saying what to install or set.
     Verifies: SSP-FMI-12"""
     cmake = shutil.which("cmake") or str(Path(sys.executable).parent / "cmake")
     build = tmp_path / "build"
@@ -230,10 +230,10 @@ def test_a_configure_without_fmi_headers_leaves_the_fmu_out_of_all(tmp_path):
     # The Makefile generator's `all` of the fmu folder lists the targets that are in `all`.
     makefile = (build / "CMakeFiles" / "Makefile2").read_text()
     assert re.search(r"^fmu/all:\s*$", makefile, re.M) and not re.search(r"^fmu/all: \S", makefile, re.M)
-    built = subprocess.run([cmake, "--build", str(build), "--target", "sunsafepoint_fmu"], capture_output=True,
-                           text=True)
-    assert built.returncode != 0
-    assert "sunsafepoint_fmu needs the FMI 2.0 C headers" in built.stdout + built.stderr
+    for target in ("sunsafepoint_fmu", "sunsafepoint_fmu3"):
+        built = subprocess.run([cmake, "--build", str(build), "--target", target], capture_output=True, text=True)
+        assert built.returncode != 0
+        assert f"{target} needs the FMI C headers" in built.stdout + built.stderr
 
 
 def test_model_description_is_valid_and_complete(fmu_file, model):
