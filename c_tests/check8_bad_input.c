@@ -1,10 +1,15 @@
-/* The input policy from C: NULL pointers, updates before or after a failed reset, invalid
- * parameters, a config edited in place since its reset, NaN and infinite inputs and an
- * overflowing rate error each return their status and write nothing (checked byte for
- * byte, padding included); subnormal and huge sun headings are accepted with finite
- * outputs. Run with "imu" or "nav" to choose the update entry point; under
- * SUNSAFEPOINT_SANITIZE, AddressSanitizer and UndefinedBehaviorSanitizer watch every call.
- * Verifies: SSP-RST-2, SSP-RST-3, SSP-RST-4, SSP-POL-1, SSP-POL-2, SSP-POL-3, SSP-POL-4, SSP-ABI-5
+/* The input policy from C: NULL and misaligned pointers, updates before or after a failed
+ * reset, invalid parameters, a config edited in place since its reset, non-finite body
+ * rates and an overflowing rate error each return their status and write nothing (checked
+ * byte for byte, padding included); subnormal and huge sun headings are accepted with
+ * finite outputs. A NaN or infinite sun heading (since 1.2.0) writes the no-sun guidance
+ * and returns SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR, the config untouched; with a
+ * non-finite body rate too, the rate's refusal wins and nothing is written. Run with "imu"
+ * or "nav" to choose the update entry point; under SUNSAFEPOINT_SANITIZE, AddressSanitizer
+ * and UndefinedBehaviorSanitizer watch every call. Built against the debug library by
+ * `cargo test` (tests/c_abi.rs) and the release library by CTest: a misaligned pointer
+ * returns its status promptly in both.
+ * Verifies: SSP-RST-2, SSP-RST-3, SSP-RST-4, SSP-POL-1, SSP-POL-2, SSP-POL-3, SSP-POL-4, SSP-ABI-5, SSP-ABI-11, SSP-SM-1, SSP-SM-2
  */
 #include <math.h>
 #include <stdio.h>
@@ -77,6 +82,29 @@ static void expect_reset_refused(const char *what, SunSafePointConfig *config, i
     expect_refused(what, config, sun, rate, SUNSAFEPOINT_STATUS_NOT_RESET);
 }
 
+/* A sun heading that is not finite: the no-sun guidance of memo section 1.2.2 written
+ * (sigma_BR = 0, the search rate as reference, rate error = body rate minus it, zero
+ * acceleration), status NONFINITE_SUN_VECTOR, the config (telemetry included) untouched. */
+static void expect_no_sun(const char *what, SunSafePointConfig *config, const double sun[3], const double rate[3]) {
+    AttGuidMsgPayload out, want;
+    SunSafePointConfig before = *config;
+    int32_t status;
+    int i;
+    memset(&out, 0xA5, sizeof out);
+    memset(&want, 0xA5, sizeof want);
+    for (i = 0; i < 3; i++) {
+        want.sigma_BR[i] = 0.0;
+        want.omega_RN_B[i] = config->omega_RN_B[i];
+        want.omega_BR_B[i] = rate[i] - config->omega_RN_B[i];
+        want.domega_RN_B[i] = 0.0;
+    }
+    status = update(config, sun, rate, &out, 0, 0);
+    EXPECT(status == SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR, "%s: status %d, want %d", what, (int)status,
+           (int)SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR);
+    EXPECT(memcmp(&want, &out, sizeof out) == 0, "%s: not the no-sun guidance", what);
+    EXPECT(memcmp(&before, config, sizeof before) == 0, "%s: the config changed", what);
+}
+
 static void expect_accepted(const char *what, SunSafePointConfig *config, const double sun[3], const double rate[3]) {
     AttGuidMsgPayload out;
     const double *v = &out.sigma_BR[0];
@@ -122,6 +150,46 @@ int main(int argc, char **argv) {
         EXPECT(update(NULL, one_x, rate, NULL, 1, 1) == SUNSAFEPOINT_STATUS_NULL_POINTER, "all NULL");
         EXPECT(memcmp(&before, &config, sizeof before) == 0, "a NULL argument changed the config");
         EXPECT(memcmp(&out_before, &out, sizeof out) == 0, "a NULL argument wrote the output");
+    }
+
+    /* Pointers not aligned to their type (8 bytes): refused before anything is read or
+     * written, each argument in turn, with the inputs otherwise good. */
+    {
+        static double storage[64]; /* aligned to double: storage + 1 byte is misaligned */
+        unsigned char *odd = (unsigned char *)storage + 1;
+        NavAttMsgPayload sun_msg, nav_msg;
+        IMUSensorBodyMsgPayload imu_msg;
+        SunSafePointConfig before;
+        int arg;
+        memset(storage, 0x5A, sizeof storage);
+        memset(&sun_msg, 0, sizeof sun_msg);
+        memset(&nav_msg, 0, sizeof nav_msg);
+        memset(&imu_msg, 0, sizeof imu_msg);
+        sun_msg.vehSunPntBdy[0] = 1.0;
+        EXPECT(SunSafePoint_reset((SunSafePointConfig *)(void *)odd, 0) == SUNSAFEPOINT_STATUS_MISALIGNED_POINTER,
+               "reset(misaligned)");
+        good_config(&config);
+        EXPECT(SunSafePoint_reset(&config, 0) == SUNSAFEPOINT_STATUS_OK, "good reset");
+        before = config;
+        memset(&out, 0xA5, sizeof out);
+        out_before = out;
+        for (arg = 0; arg < 4; arg++) {
+            SunSafePointConfig *c = arg == 0 ? (SunSafePointConfig *)(void *)odd : &config;
+            const NavAttMsgPayload *s = arg == 1 ? (const NavAttMsgPayload *)(void *)odd : &sun_msg;
+            AttGuidMsgPayload *o = arg == 3 ? (AttGuidMsgPayload *)(void *)odd : &out;
+            int32_t got = through_nav
+                              ? SunSafePoint_updateNav(c, 0, s, arg == 2 ? (const NavAttMsgPayload *)(void *)odd : &nav_msg, o)
+                              : SunSafePoint_update(c, 0, s,
+                                                    arg == 2 ? (const IMUSensorBodyMsgPayload *)(void *)odd : &imu_msg, o);
+            EXPECT(got == SUNSAFEPOINT_STATUS_MISALIGNED_POINTER, "misaligned argument %d: status %d", arg, (int)got);
+        }
+        EXPECT(memcmp(&before, &config, sizeof before) == 0, "a misaligned argument changed the config");
+        EXPECT(memcmp(&out_before, &out, sizeof out) == 0, "a misaligned argument wrote the output");
+        {
+            static double untouched[64];
+            memset(untouched, 0x5A, sizeof untouched);
+            EXPECT(memcmp(untouched, storage, sizeof storage) == 0, "a misaligned pointer was written through");
+        }
     }
 
     /* Updates before any reset. */
@@ -181,25 +249,33 @@ int main(int argc, char **argv) {
         expect_refused("minUnitMag edited", &config, one_x, rate, SUNSAFEPOINT_STATUS_INVALID_PARAMETER);
     }
 
-    /* NaN and infinite inputs, and an overflowing rate error, on a good config. */
+    /* NaN and infinite inputs, and an overflowing rate error, on a good config. A sun
+     * heading that is not finite gets the no-sun guidance (since 1.2.0; it was refused
+     * before); after a good update, so that the telemetry it keeps is not zero. */
     good_config(&config);
     EXPECT(SunSafePoint_reset(&config, 0) == SUNSAFEPOINT_STATUS_OK, "good reset");
+    EXPECT(update(&config, one_x, rate, &out, 0, 0) == SUNSAFEPOINT_STATUS_OK, "good update");
     {
         const double nan_sun[3] = {1.0, NAN, 0.0}, inf_sun[3] = {INFINITY, 0.0, 0.0}, minus_inf_sun[3] = {0.0, 0.0, -INFINITY};
+        const double huge_nan_sun[3] = {1e300, 0.0, NAN};
         const double nan_rate[3] = {0.0, 0.0, NAN}, inf_rate[3] = {-INFINITY, 0.0, 0.0};
-        expect_refused("NaN sun heading", &config, nan_sun, rate, SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR);
-        expect_refused("infinite sun heading", &config, inf_sun, rate, SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR);
-        expect_refused("-infinite sun heading", &config, minus_inf_sun, rate, SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR);
+        expect_no_sun("NaN sun heading", &config, nan_sun, rate);
+        expect_no_sun("infinite sun heading", &config, inf_sun, rate);
+        expect_no_sun("-infinite sun heading", &config, minus_inf_sun, rate);
+        expect_no_sun("huge sun heading with a NaN", &config, huge_nan_sun, rate);
         expect_refused("NaN body rate", &config, one_x, nan_rate, SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE);
         expect_refused("infinite body rate", &config, one_x, inf_rate, SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE);
-        expect_refused("NaN sun and rate", &config, nan_sun, nan_rate, SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR);
+        expect_refused("NaN sun and rate", &config, nan_sun, nan_rate, SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE);
+        expect_refused("infinite sun and rate", &config, inf_sun, inf_rate, SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE);
     }
     {
-        const double no_sun[3] = {0.0, 0.0, 0.0}, huge_rate[3] = {0.0, 0.0, 1e308};
+        const double no_sun[3] = {0.0, 0.0, 0.0}, nan_sun[3] = {NAN, 0.0, 0.0}, huge_rate[3] = {0.0, 0.0, 1e308};
         good_config(&config);
         config.omega_RN_B[2] = -1e308; /* search rate: 1e308 - (-1e308) overflows */
         EXPECT(SunSafePoint_reset(&config, 0) == SUNSAFEPOINT_STATUS_OK, "good reset");
         expect_refused("overflowing rate error", &config, no_sun, huge_rate, SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT);
+        expect_refused("overflowing no-sun guidance of a NaN heading", &config, nan_sun, huge_rate,
+                       SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT);
     }
 
     /* Any finite magnitude is accepted, subnormal and huge ones included. */

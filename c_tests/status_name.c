@@ -26,6 +26,7 @@ static const struct named_status statuses[] = {
     STATUS(SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR),
     STATUS(SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE),
     STATUS(SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT),
+    STATUS(SUNSAFEPOINT_STATUS_MISALIGNED_POINTER),
 };
 #define STATUS_COUNT (sizeof statuses / sizeof statuses[0])
 
@@ -60,7 +61,7 @@ static int is_status(int32_t value) {
 }
 
 int main(void) {
-    static const int32_t others[] = {INT32_MIN, INT32_MIN + 1, -1000, -2, -1, 8, 9, 100, 255, 256, 65536,
+    static const int32_t others[] = {INT32_MIN, INT32_MIN + 1, -1000, -2, -1, 9, 10, 100, 255, 256, 65536,
                                      INT32_MAX - 1, INT32_MAX};
     size_t i, j;
     int32_t value;

@@ -2,7 +2,7 @@
 
 #![allow(non_snake_case)]
 
-use crate::guidance::{self, Guidance, Module, Parameters, ResetError, UpdateError};
+use crate::guidance::{self, Guidance, Module, Parameters, ResetError, SunHeading, UpdateError};
 use nalgebra::Vector3;
 
 /// A sun-safe-point guidance module, as flight code holds one: built from parameters that
@@ -14,7 +14,7 @@ use nalgebra::Vector3;
 ///
 /// let mut module = SunSafePoint::new(Parameters::new(Vector3::z()))?;
 /// // Sun along +b1, spacecraft at rest: a 90° error about -b2.
-/// let guidance = module.update(&Vector3::x(), &Vector3::zeros())?;
+/// let guidance = module.update(&Vector3::x(), &Vector3::zeros())?.guidance;
 /// assert!((guidance.sigma_BR - Vector3::new(0.0, -(2f64.sqrt() - 1.0), 0.0)).amax() < 1e-15);
 /// assert_eq!(module.sunAngleErr(), std::f64::consts::FRAC_PI_2);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
@@ -44,20 +44,34 @@ impl SunSafePoint {
         })
     }
 
-    /// One guidance update from the sun heading `sun` (any finite norm) and the body rate
-    /// `omega_BN_B` [rad/s], both in body-frame components. On an error the module's
-    /// telemetry is left unchanged.
+    /// One guidance update from the sun heading `sun` and the body rate `omega_BN_B`
+    /// [rad/s], both in body-frame components, as `SunSafePoint_update` does it.
+    ///
+    /// The result is the guidance to command, with what became of the sun heading. A heading
+    /// with a NaN or infinite component (a failed sun sensor) is not an error: the guidance
+    /// is then the memo's no-sun search (§1.2.2: σ_B/R = 0, ω_R/N = `omega_RN_B`), exactly
+    /// as for a heading shorter than `minUnitMag`, and [`UpdateOutput::sun`] is
+    /// [`SunHeading::NotFinite`] (the C status `SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR`).
+    /// On an error (a non-finite body rate, checked first, or a guidance that would not be
+    /// finite) nothing is returned and the module's telemetry is left unchanged.
     ///
     /// ```
     /// use nalgebra::Vector3;
-    /// use sunsafepoint::{Parameters, SunSafePoint, UpdateError};
+    /// use sunsafepoint::{Parameters, SunHeading, SunSafePoint, UpdateError};
     ///
-    /// let mut module = SunSafePoint::new(Parameters::new(Vector3::z()))?;
+    /// let mut parameters = Parameters::new(Vector3::z());
+    /// parameters.omega_RN_B = Vector3::new(0.0, 0.0, 0.1); // search rate
+    /// let mut module = SunSafePoint::new(parameters)?;
+    /// let rate = Vector3::new(0.01, 0.5, -0.2);
     /// let nan = Vector3::new(f64::NAN, 0.0, 0.0);
-    /// assert_eq!(module.update(&nan, &Vector3::zeros()), Err(UpdateError::SunVector));
+    /// let search = module.update(&nan, &rate)?;
+    /// assert_eq!(search.sun, SunHeading::NotFinite);
+    /// assert_eq!(search.guidance.sigma_BR, Vector3::zeros());
+    /// assert_eq!(search.guidance.omega_RN_B, parameters.omega_RN_B);
+    /// assert_eq!(module.update(&nan, &Vector3::new(f64::NAN, 0.0, 0.0)), Err(UpdateError::BodyRate));
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
-    pub fn update(&mut self, sun: &Vector3<f64>, omega_BN_B: &Vector3<f64>) -> Result<Guidance, UpdateError> {
+    pub fn update(&mut self, sun: &Vector3<f64>, omega_BN_B: &Vector3<f64>) -> Result<UpdateOutput, UpdateError> {
         let update = guidance::update(&self.module, sun, omega_BN_B)?;
         if let Some(angle) = update.sunAngleErr {
             self.sunAngleErr = angle;
@@ -65,7 +79,7 @@ impl SunSafePoint {
         if let Some(axis) = update.sunMnvrVec {
             self.sunMnvrVec = axis;
         }
-        Ok(update.guidance)
+        Ok(UpdateOutput { guidance: update.guidance, sun: update.sun })
     }
 
     /// The parameters in use, with `sHatBdyCmd` normalised.
@@ -89,6 +103,18 @@ impl SunSafePoint {
     pub fn sunMnvrVec(&self) -> Vector3<f64> {
         self.sunMnvrVec
     }
+}
+
+/// What [`SunSafePoint::update`] returns: the guidance to command, and which branch of the
+/// memo it is.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct UpdateOutput {
+    /// The attitude guidance message, finite, |σ_B/R| ≤ 1.
+    pub guidance: Guidance,
+    /// [`SunHeading::Used`] for sun pointing; otherwise the guidance is the no-sun search,
+    /// because the heading was too short ([`SunHeading::BelowMinUnitMag`]) or not finite
+    /// ([`SunHeading::NotFinite`], a failed sensor worth reporting).
+    pub sun: SunHeading,
 }
 
 impl Parameters {
@@ -119,7 +145,6 @@ impl core::error::Error for ResetError {}
 impl core::fmt::Display for UpdateError {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.write_str(match self {
-            UpdateError::SunVector => "the sun heading has a NaN or infinite component",
             UpdateError::BodyRate => "the body rate has a NaN or infinite component",
             UpdateError::Output => "the guidance would not be finite",
             UpdateError::CommandedAxis => "the commanded axis is no longer the unit vector reset left",
@@ -141,7 +166,6 @@ mod tests {
         let descriptions = [
             (Box::new(ResetError::CommandedAxis) as Box<dyn std::error::Error>, "sHatBdyCmd is non-finite or shorter than 0.1"),
             (Box::new(ResetError::Parameter), "a parameter is non-finite, or a threshold is negative"),
-            (Box::new(UpdateError::SunVector), "the sun heading has a NaN or infinite component"),
             (Box::new(UpdateError::BodyRate), "the body rate has a NaN or infinite component"),
             (Box::new(UpdateError::Output), "the guidance would not be finite"),
             (Box::new(UpdateError::CommandedAxis), "the commanded axis is no longer the unit vector reset left"),

@@ -63,7 +63,7 @@ impl SunSafePointConfig {
 
     /// Stores the telemetry an update defined; the rest keeps its previous value.
     pub(crate) fn store_telemetry(&mut self, update: &Evaluation) {
-        if update.sun_used {
+        if update.sun.is_used() {
             self.sunAngleErr = update.sunAngleErr;
         }
         if update.axis_defined {

@@ -1,18 +1,25 @@
 //! The C ABI: null checks, the reset-state check and status codes around the core in
 //! [`crate::guidance`]. This is the only module with `unsafe` code.
 //!
-//! Every entry point reads its inputs into locals before writing anything, and writes the
-//! output message and the config only when the status is `SUNSAFEPOINT_STATUS_OK`.
+//! Every entry point reads its inputs into locals before writing anything. An update writes
+//! the output message (and the config's telemetry) exactly when its status is
+//! `SUNSAFEPOINT_STATUS_OK` or `SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR`; on every other
+//! status nothing is written.
 
 #![allow(non_snake_case)]
 
 use crate::config::{to_array, SunSafePointConfig, SUNSAFEPOINT_RESET_DONE};
-use crate::guidance::{self, Module, Parameters, ResetError, UpdateError};
+use crate::guidance::{self, Module, Parameters, ResetError, SunHeading, UpdateError};
 use crate::messages::{AttGuidMsgPayload, IMUSensorBodyMsgPayload, NavAttMsgPayload};
 use core::ffi::{c_char, CStr};
 use nalgebra::Vector3;
 
 /// Success: the output message (update) or the config (reset) was written.
+///
+/// The rule for every status of an update: `SUNSAFEPOINT_STATUS_OK` and
+/// `SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR` mean the output message was written (command
+/// it); every other status means nothing was written: the output message and the config
+/// are exactly as they were.
 pub const SUNSAFEPOINT_STATUS_OK: i32 = 0;
 /// A pointer argument was NULL. Nothing was read or written.
 pub const SUNSAFEPOINT_STATUS_NULL_POINTER: i32 = 1;
@@ -29,12 +36,23 @@ pub const SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS: i32 = 3;
 /// to such a value since reset (rates edited to non-finite values surface as
 /// `SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT` where they are used).
 pub const SUNSAFEPOINT_STATUS_INVALID_PARAMETER: i32 = 4;
-/// Update: the sun heading `vehSunPntBdy` has a NaN or infinite component.
+/// Update: the sun heading `vehSunPntBdy` was not finite (a NaN or infinite component); the
+/// no-sun guidance was written, as for a heading no longer than `minUnitMag` (memo §1.2.2:
+/// `sigma_BR` = 0, `omega_RN_B` = the config's search rate, `omega_BR_B` = body rate minus
+/// it, `domega_RN_B` = 0; telemetry unchanged). Not a refusal: the output message was
+/// written and is safe to command; the status reports the failed sun sensor. (Before
+/// release 1.2.0 this status meant the update was refused and nothing was written.)
 pub const SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR: i32 = 5;
-/// Update: the body rate (`AngVelBody` or `omega_BN_B`) has a NaN or infinite component.
+/// Update: the body rate (`AngVelBody` or `omega_BN_B`) has a NaN or infinite component,
+/// whatever the sun heading. Nothing was written.
 pub const SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE: i32 = 6;
 /// Update: the guidance would not be finite (for example, a rate error that overflows).
+/// Nothing was written.
 pub const SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT: i32 = 7;
+/// A pointer argument was not aligned to its type (8 bytes for every struct of this
+/// header). Nothing was read or written. (Since release 1.2.0; a misaligned pointer was
+/// undefined behaviour before.)
+pub const SUNSAFEPOINT_STATUS_MISALIGNED_POINTER: i32 = 8;
 
 /// The name of a status code, as the constant is spelt in the header (for example
 /// `c"SUNSAFEPOINT_STATUS_NOT_RESET"` for 2), or `c"SUNSAFEPOINT_STATUS_UNKNOWN"` for a
@@ -50,6 +68,7 @@ pub const fn status_name(status: i32) -> &'static CStr {
         SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR => c"SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR",
         SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE => c"SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE",
         SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT => c"SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT",
+        SUNSAFEPOINT_STATUS_MISALIGNED_POINTER => c"SUNSAFEPOINT_STATUS_MISALIGNED_POINTER",
         _ => c"SUNSAFEPOINT_STATUS_UNKNOWN",
     }
 }
@@ -63,7 +82,6 @@ fn reset_status(error: ResetError) -> i32 {
 
 fn update_status(error: UpdateError) -> i32 {
     match error {
-        UpdateError::SunVector => SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR,
         UpdateError::BodyRate => SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE,
         UpdateError::Output => SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT,
         UpdateError::CommandedAxis => SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS,
@@ -71,36 +89,53 @@ fn update_status(error: UpdateError) -> i32 {
 }
 
 /// Turns a raw pointer into a reference, or returns `SUNSAFEPOINT_STATUS_NULL_POINTER`
-/// from the enclosing function.
+/// (NULL) or `SUNSAFEPOINT_STATUS_MISALIGNED_POINTER` (not aligned to its type) from the
+/// enclosing function, before anything is read through it.
 macro_rules! non_null {
-    ($ptr:expr, $as_ref:ident) => {
-        // SAFETY: the caller guarantees that a non-NULL pointer is valid and aligned
-        // for the duration of the call, as documented on each entry point.
-        match unsafe { $ptr.$as_ref() } {
-            Some(reference) => reference,
-            None => return SUNSAFEPOINT_STATUS_NULL_POINTER,
+    ($ptr:expr, as_ref) => {{
+        let ptr = non_null!(@check $ptr);
+        // SAFETY: non-NULL and aligned (checked above); the caller guarantees that it is
+        // valid for reads for the duration of the call, as documented on each entry point.
+        unsafe { &*ptr }
+    }};
+    ($ptr:expr, as_mut) => {{
+        let ptr = non_null!(@check $ptr);
+        // SAFETY: as above, and valid for writes.
+        unsafe { &mut *ptr }
+    }};
+    (@check $ptr:expr) => {{
+        let ptr = $ptr;
+        if ptr.is_null() {
+            return SUNSAFEPOINT_STATUS_NULL_POINTER;
         }
-    };
+        if !ptr.is_aligned() {
+            return SUNSAFEPOINT_STATUS_MISALIGNED_POINTER;
+        }
+        ptr
+    }};
 }
 
 /// Validates the parameters, normalises `sHatBdyCmd` in place and computes `eHat180_B`
 /// (memo eqs. 8-9). Call before the first update and again after changing any parameter.
 ///
-/// Refused, in this order: a NULL config (`SUNSAFEPOINT_STATUS_NULL_POINTER`); `sHatBdyCmd`
-/// non-finite or of norm below 0.1 (`SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`);
+/// Refused, in this order: a NULL config (`SUNSAFEPOINT_STATUS_NULL_POINTER`) or one not
+/// aligned to 8 bytes (`SUNSAFEPOINT_STATUS_MISALIGNED_POINTER`), neither read nor written;
+/// `sHatBdyCmd` non-finite or of norm below 0.1 (`SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`);
 /// `minUnitMag` or `smallAngle` negative or non-finite, or `omega_RN_B` or `sunAxisSpinRate`
 /// non-finite (`SUNSAFEPOINT_STATUS_INVALID_PARAMETER`). A failed reset changes nothing but
 /// `resetState`, which marks the config unusable: updates return
 /// `SUNSAFEPOINT_STATUS_NOT_RESET` until a reset succeeds. No heap, no global state, no panic.
 ///
-/// @param config    module configuration; must be valid for reads and writes, or NULL.
+/// @param config    module configuration, aligned to 8 bytes (`_Alignof(SunSafePointConfig)`);
+///                  must be valid for reads and writes, or NULL.
 /// @param callTime  `[ns]` scheduler time; accepted for Basilisk parity, not used.
 /// @return `SUNSAFEPOINT_STATUS_OK`, `SUNSAFEPOINT_STATUS_NULL_POINTER`,
+///         `SUNSAFEPOINT_STATUS_MISALIGNED_POINTER`,
 ///         `SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS` or `SUNSAFEPOINT_STATUS_INVALID_PARAMETER`.
 ///
 /// # Safety
-/// `config` is NULL or points to a valid, writable `SunSafePointConfig` not accessed by
-/// another thread during the call.
+/// `config` is NULL, or misaligned (refused), or points to a valid, writable
+/// `SunSafePointConfig` not accessed by another thread during the call.
 #[no_mangle]
 pub unsafe extern "C" fn SunSafePoint_reset(config: *mut SunSafePointConfig, callTime: u64) -> i32 {
     let _ = callTime;
@@ -118,35 +153,47 @@ pub unsafe extern "C" fn SunSafePoint_reset(config: *mut SunSafePointConfig, cal
 }
 
 /// One guidance update with the memo's wiring: the body rate comes from the IMU message's
-/// `AngVelBody`. Writes `*attGuidanceOutMsg` and the telemetry `sunAngleErr` and
-/// `sunMnvrVec` only on `SUNSAFEPOINT_STATUS_OK`; on any other status the output message
-/// and the config are left exactly as they were, so the caller can hold the last good
-/// command or go to its fault handling.
+/// `AngVelBody`.
 ///
-/// Refused: a NULL pointer, any argument (`SUNSAFEPOINT_STATUS_NULL_POINTER`); then a config
-/// not reset successfully, never or not since a failed reset
+/// What was written, by status: on `SUNSAFEPOINT_STATUS_OK` and on
+/// `SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR` the output message `*attGuidanceOutMsg` was
+/// written (and the telemetry `sunAngleErr`, `sunMnvrVec` where the branch defines it):
+/// command it. On every other status nothing was written: the output message and the config
+/// are exactly as they were, so the caller can hold the last good command or go to its
+/// fault handling.
+///
+/// Refused, in this order: a NULL pointer (`SUNSAFEPOINT_STATUS_NULL_POINTER`) or one not
+/// aligned to its type (`SUNSAFEPOINT_STATUS_MISALIGNED_POINTER`), each argument in turn;
+/// then a config not reset successfully, never or not since a failed reset
 /// (`SUNSAFEPOINT_STATUS_NOT_RESET`); thresholds edited in place since the reset to invalid
-/// values (`SUNSAFEPOINT_STATUS_INVALID_PARAMETER`); a NaN or infinite component of the sun
-/// heading (`SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR`) or of the body rate
-/// (`SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE`); then, where the update uses them, axes edited
-/// since the reset (`SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`); and a result that would not
-/// be finite, such as an overflowing rate error (`SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT`).
+/// values (`SUNSAFEPOINT_STATUS_INVALID_PARAMETER`); a NaN or infinite component of the body
+/// rate (`SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE`), whatever the sun heading; then, where
+/// the update uses them, axes edited since the reset
+/// (`SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`); and a result that would not be finite,
+/// such as an overflowing rate error (`SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT`).
 ///
-/// On `SUNSAFEPOINT_STATUS_OK` every output component is finite and |sigma_BR| <= 1. The sun
-/// heading may have any finite magnitude, subnormal ones included; it counts as available
-/// when its true norm exceeds `minUnitMag`. No heap, no global state, no panic.
+/// A sun heading with a NaN or infinite component is not refused: the update writes the
+/// memo's no-sun guidance (§1.2.2), as for a heading no longer than `minUnitMag`, and
+/// returns `SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR` to report the failed sensor.
 ///
-/// @param config             module configuration, reset successfully.
+/// Whenever the output was written every component is finite and |sigma_BR| <= 1. A finite
+/// sun heading may have any magnitude, subnormal ones included; it counts as available when
+/// its true norm exceeds `minUnitMag`. No heap, no global state, no panic.
+///
+/// @param config             module configuration, reset successfully; aligned to 8 bytes.
 /// @param callTime           `[ns]` scheduler time; accepted for Basilisk parity, not used.
-/// @param sunDirectionInMsg  sun heading in `vehSunPntBdy` (any finite norm).
-/// @param imuInMsg           body rate in `AngVelBody` [rad/s].
-/// @param attGuidanceOutMsg  output guidance message.
-/// @return `SUNSAFEPOINT_STATUS_OK` or one of the error statuses.
+/// @param sunDirectionInMsg  sun heading in `vehSunPntBdy`; aligned to 8 bytes.
+/// @param imuInMsg           body rate in `AngVelBody` [rad/s]; aligned to 8 bytes.
+/// @param attGuidanceOutMsg  output guidance message; aligned to 8 bytes.
+/// @return `SUNSAFEPOINT_STATUS_OK` or `SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR` (output
+///         written), or one of the refusals (nothing written).
 ///
 /// # Safety
-/// Each pointer is NULL or valid for the access its type implies (the config and output
-/// writable) and not written by another thread during the call; the output message does
-/// not overlap the config or an input message.
+/// Each pointer is NULL, or misaligned (refused), or valid for the access its type implies
+/// (the config and output writable) and not written by another thread during the call; the
+/// output message does not overlap the config or an input message. Every struct of this
+/// header has the alignment of `double` (8 bytes on every supported target): a pointer into
+/// a byte buffer must be aligned to it.
 #[no_mangle]
 pub unsafe extern "C" fn SunSafePoint_update(
     config: *mut SunSafePointConfig,
@@ -164,12 +211,16 @@ pub unsafe extern "C" fn SunSafePoint_update(
 /// One guidance update with Basilisk's wiring since release 0.3.1: the body rate comes from
 /// a navigation attitude message's `omega_BN_B`. Otherwise the same as `SunSafePoint_update`.
 ///
-/// @param config             module configuration, reset successfully.
+/// On `SUNSAFEPOINT_STATUS_OK` and `SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR` the output
+/// message was written; on every other status nothing was written.
+///
+/// @param config             module configuration, reset successfully; aligned to 8 bytes.
 /// @param callTime           `[ns]` scheduler time; accepted for Basilisk parity, not used.
-/// @param sunDirectionInMsg  sun heading in `vehSunPntBdy` (any finite norm).
-/// @param imuInMsg           body rate in `omega_BN_B` [rad/s].
-/// @param attGuidanceOutMsg  output guidance message.
-/// @return `SUNSAFEPOINT_STATUS_OK` or one of the error statuses.
+/// @param sunDirectionInMsg  sun heading in `vehSunPntBdy`; aligned to 8 bytes.
+/// @param imuInMsg           body rate in `omega_BN_B` [rad/s]; aligned to 8 bytes.
+/// @param attGuidanceOutMsg  output guidance message; aligned to 8 bytes.
+/// @return `SUNSAFEPOINT_STATUS_OK` or `SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR` (output
+///         written), or one of the refusals (nothing written).
 ///
 /// # Safety
 /// As for `SunSafePoint_update`.
@@ -269,7 +320,12 @@ unsafe fn update_with_rate(
                 domega_RN_B: to_array(&g.domega_RN_B),
             };
             config.store_telemetry(&update);
-            SUNSAFEPOINT_STATUS_OK
+            // The no-sun guidance of a heading that was not finite is written, and reported.
+            if update.sun == SunHeading::NotFinite {
+                SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR
+            } else {
+                SUNSAFEPOINT_STATUS_OK
+            }
         }
         Err(error) => update_status(error),
     }

@@ -3,7 +3,10 @@
 //! evaluates eqs. (1)-(7) with the aligned, opposed and no-sun branches of §1.2.2-1.2.3.
 //!
 //! All vectors are in body-frame (B) components. The input policy (what is refused, and
-//! why) lives here too, so the C ABI and the Rust API refuse exactly the same inputs.
+//! why) lives here too, so the C ABI and the Rust API refuse exactly the same inputs. A sun
+//! heading with a NaN or infinite component is no refusal: it is a sun heading that is not
+//! available, and the update gives the no-sun guidance of §1.2.2, marked
+//! [`SunHeading::NotFinite`] so that callers can tell a failed sensor from a dark one.
 //!
 //! Numerics. The memo writes Φ = acos(s·ŝc/|s|) and σ = tan(Φ/4) ê. Evaluated literally,
 //! acos loses half the digits near 0 and π, and |s| over- or underflows for components
@@ -105,10 +108,10 @@ pub enum ResetError {
 }
 
 /// Why an update refused its inputs. The module's state and output are left untouched.
+/// (A sun heading with a NaN or infinite component is not refused: since release 1.2.0 the
+/// update gives the no-sun guidance, with [`SunHeading::NotFinite`].)
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum UpdateError {
-    /// The sun heading vector has a NaN or infinite component.
-    SunVector,
     /// The body rate has a NaN or infinite component.
     BodyRate,
     /// The guidance would not be finite (for example, a rate error that overflows).
@@ -131,12 +134,38 @@ pub struct Guidance {
     pub domega_RN_B: Vector3<f64>,
 }
 
+/// What an update made of the sun heading: which branch of the memo its guidance is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[repr(u8)]
+pub enum SunHeading {
+    /// The heading was used: its norm exceeds `minUnitMag` (§1.2.1, §1.2.3).
+    Used,
+    /// No sun heading was available: its norm is at most `minUnitMag`, so the guidance is
+    /// the no-sun search of §1.2.2 (σ_B/R = 0, ω_R/N = `omega_RN_B`).
+    BelowMinUnitMag,
+    /// The heading had a NaN or infinite component (a failed sensor or estimator): the
+    /// guidance is the same no-sun search of §1.2.2. The C ABI reports it with
+    /// `SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR`, the output message written.
+    NotFinite,
+}
+
+impl SunHeading {
+    /// The heading was used (not the no-sun guidance).
+    #[inline(always)]
+    pub fn is_used(self) -> bool {
+        self == SunHeading::Used
+    }
+}
+
 /// One update's guidance and telemetry. Telemetry that a branch does not define is `None`,
 /// and the caller keeps its previous value (as Basilisk does).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Update {
     /// The guidance message.
     pub guidance: Guidance,
+    /// Which branch the guidance is: the sun heading used, or the no-sun guidance because
+    /// the heading was too short or not finite.
+    pub sun: SunHeading,
     /// `[rad]` Φ, the angle between `s` and ŝc; `None` when no sun heading is available.
     pub sunAngleErr: Option<f64>,
     /// [-] The unit eigen-axis ê of σ; `None` when no rotation is commanded
@@ -198,7 +227,8 @@ fn eigen_axis_180(sHatBdyCmd: &Vector3<f64>) -> Vector3<f64> {
 pub fn update(module: &Module, sun: &Vector3<f64>, omega_BN_B: &Vector3<f64>) -> Result<Update, UpdateError> {
     evaluate(module, sun, omega_BN_B).map(|e| Update {
         guidance: e.guidance,
-        sunAngleErr: e.sun_used.then_some(e.sunAngleErr),
+        sun: e.sun,
+        sunAngleErr: e.sun.is_used().then_some(e.sunAngleErr),
         sunMnvrVec: e.axis_defined.then_some(e.sunMnvrVec),
     })
 }
@@ -210,12 +240,12 @@ pub fn update(module: &Module, sun: &Vector3<f64>, omega_BN_B: &Vector3<f64>) ->
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[repr(C)]
 pub(crate) struct Evaluation {
-    /// A sun heading was available (§1.2.2).
-    pub(crate) sun_used: bool,
+    /// Whether the sun heading was used, and if not, why (§1.2.2).
+    pub(crate) sun: SunHeading,
     /// A rotation was commanded, or s was exactly ŝc (ê = 0).
     pub(crate) axis_defined: bool,
     pub(crate) guidance: Guidance,
-    /// [rad] Φ, where `sun_used`.
+    /// [rad] Φ, where the sun heading was used.
     pub(crate) sunAngleErr: f64,
     /// [-] ê, where `axis_defined`.
     pub(crate) sunMnvrVec: Vector3<f64>,
@@ -227,41 +257,45 @@ pub(crate) fn evaluate(module: &Module, sun: &Vector3<f64>, omega_BN_B: &Vector3
     let p = &module.parameters;
     // A heading of ordinary size is used as given. |s|² in that range also proves every
     // component finite (a NaN or infinite one makes it NaN or infinite), so the usual case
-    // needs no separate check; any other heading is checked and scaled (`scale_of_sun`).
+    // needs no separate check; any other heading is checked and scaled (`scale_of_sun`). A
+    // heading that is not finite is no heading at all (`None`).
     let sun_n2 = sun.norm_squared();
-    let (s, n2, min_norm) = if (UNSCALED_MIN_NORM_SQUARED..=UNSCALED_MAX_NORM_SQUARED).contains(&sun_n2) {
-        (*sun, sun_n2, p.minUnitMag)
+    let heading = if (UNSCALED_MIN_NORM_SQUARED..=UNSCALED_MAX_NORM_SQUARED).contains(&sun_n2) {
+        Some((*sun, sun_n2, p.minUnitMag))
     } else {
-        let scale = scale_of_sun(sun).ok_or(UpdateError::SunVector)?;
-        let s = sun * scale;
-        (s, s.norm_squared(), p.minUnitMag * scale)
+        scale_of_sun(sun).map(|scale| {
+            let s = sun * scale;
+            (s, s.norm_squared(), p.minUnitMag * scale)
+        })
     };
-    let n = sqrt(n2);
 
-    // §1.2.2: the heading is used only if its norm exceeds minUnitMag (strictly).
-    let result = if n > min_norm {
-        // A refusal of the axes comes after one of the body rate, as for any input.
-        let attitude =
-            attitude_error(module, &s, n, n2).map_err(|error| if all_finite(&[omega_BN_B]) { error } else { UpdateError::BodyRate })?;
-        // Eq. (4): ω_R/N = ŝ θ̇, about the unit sun heading ŝ = s/|s| (its components, each
-        // a correctly rounded quotient, are at most 1, so ω_R/N is finite for any finite θ̇);
-        // zero, without a division, in the default case of no spin.
-        let omega_RN_B = if p.sunAxisSpinRate == 0.0 { Vector3::zeros() } else { (s / n) * p.sunAxisSpinRate };
-        Evaluation {
-            guidance: rate_errors(attitude.sigma_BR, omega_BN_B, omega_RN_B),
-            sunAngleErr: attitude.phi,
-            sunMnvrVec: attitude.eHat,
-            sun_used: true,
-            axis_defined: attitude.axis_defined,
+    // §1.2.2: the heading is used only if it is finite and its norm exceeds minUnitMag
+    // (strictly); otherwise the no-sun guidance, whichever the reason.
+    let result = match heading {
+        Some((s, n2, min_norm)) if sqrt(n2) > min_norm => {
+            let n = sqrt(n2);
+            // A refusal of the axes comes after one of the body rate, as for any input.
+            let attitude = attitude_error(module, &s, n, n2)
+                .map_err(|error| if all_finite(&[omega_BN_B]) { error } else { UpdateError::BodyRate })?;
+            // Eq. (4): ω_R/N = ŝ θ̇, about the unit sun heading ŝ = s/|s| (its components, each
+            // a correctly rounded quotient, are at most 1, so ω_R/N is finite for any finite θ̇);
+            // zero, without a division, in the default case of no spin.
+            let omega_RN_B = if p.sunAxisSpinRate == 0.0 { Vector3::zeros() } else { (s / n) * p.sunAxisSpinRate };
+            Evaluation {
+                guidance: rate_errors(attitude.sigma_BR, omega_BN_B, omega_RN_B),
+                sunAngleErr: attitude.phi,
+                sunMnvrVec: attitude.eHat,
+                sun: SunHeading::Used,
+                axis_defined: attitude.axis_defined,
+            }
         }
-    } else {
-        Evaluation {
+        heading => Evaluation {
             guidance: rate_errors(Vector3::zeros(), omega_BN_B, p.omega_RN_B),
             sunAngleErr: 0.0,
             sunMnvrVec: Vector3::zeros(),
-            sun_used: false,
+            sun: if heading.is_some() { SunHeading::BelowMinUnitMag } else { SunHeading::NotFinite },
             axis_defined: false,
-        }
+        },
     };
     // σ, Φ and ê are finite by construction (a checked unit axis times tan(Φ/4) ≤ 1). A
     // non-finite component of ω_B/N or ω_R/N makes that of ω_B/R = ω_B/N − ω_R/N non-finite

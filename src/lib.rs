@@ -6,7 +6,8 @@
 //! Given a sun heading `s` in body axes (any norm) and the body rate ω_B/N, it outputs the
 //! attitude guidance message that aligns the commanded body axis ŝc with the sun: the MRP
 //! attitude error σ_B/R, the rate error ω_B/R, and the reference rate and acceleration.
-//! Without a usable sun heading it commands a body-fixed search rate instead.
+//! Without a usable sun heading (too short, or with a NaN or infinite component) it commands
+//! a body-fixed search rate instead.
 //!
 //! - [`guidance`]: the memo's equations, safe Rust over `nalgebra::Vector3`.
 //! - [`messages`], [`config`]: Basilisk's payload structs and the module config, `#[repr(C)]`.
@@ -34,7 +35,7 @@
 //! let mut parameters = Parameters::new(Vector3::z()); // point +b3 at the sun
 //! parameters.omega_RN_B = Vector3::new(0.0, 0.0, 0.1); // search rate without sun
 //! let mut module = SunSafePoint::new(parameters)?;
-//! let guidance = module.update(&Vector3::x(), &Vector3::new(0.01, 0.5, -0.2))?;
+//! let guidance = module.update(&Vector3::x(), &Vector3::new(0.01, 0.5, -0.2))?.guidance;
 //! // A 90° error about -b2: σ = tan(π/8) (0, -1, 0).
 //! assert!((guidance.sigma_BR.y + (std::f64::consts::PI / 8.0).tan()).abs() < 1e-15);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
@@ -50,10 +51,10 @@ pub mod ffi;
 pub mod guidance;
 pub mod messages;
 
-pub use api::SunSafePoint;
+pub use api::{SunSafePoint, UpdateOutput};
 pub use config::{SunSafePointConfig, SUNSAFEPOINT_RESET_DONE};
 pub use messages::{AttGuidMsgPayload, IMUSensorBodyMsgPayload, NavAttMsgPayload};
-pub use guidance::{Guidance, Parameters, ResetError, UpdateError};
+pub use guidance::{Guidance, Parameters, ResetError, SunHeading, UpdateError};
 /// The vector type of the Rust API, re-exported so that callers need not depend on the
 /// same `nalgebra` release themselves.
 pub use nalgebra::Vector3;

@@ -4,7 +4,9 @@
 //! sequences of resets, updates and in-place edits of the config (as C callers can make).
 //!
 //! Statuses are predicted from the input policy (docs/input-policy.md) (see `common::reset_verdicts`), and the
-//! outputs of accepted updates must equal the Rust core's bit for bit. Each property prints
+//! outputs of written updates (status 0, and since 1.2.0 status 5, the no-sun guidance for a
+//! sun heading that is not finite) must equal the Rust core's bit for bit; every other
+//! status must leave the output message and the config untouched. Each property prints
 //! how many cases and calls it ran and which statuses the calls returned.
 
 #![allow(non_snake_case)]
@@ -17,7 +19,7 @@ use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 use std::ptr;
 use sunsafepoint::ffi::*;
-use sunsafepoint::guidance::{self, Module, ResetError, UpdateError};
+use sunsafepoint::guidance::{self, Module, ResetError, SunHeading, UpdateError};
 use sunsafepoint::{
     AttGuidMsgPayload, IMUSensorBodyMsgPayload, NavAttMsgPayload, SunSafePointConfig, SUNSAFEPOINT_RESET_DONE,
 };
@@ -34,6 +36,7 @@ fn status_name(status: i32) -> &'static str {
         SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR => "NONFINITE_SUN_VECTOR",
         SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE => "NONFINITE_BODY_RATE",
         SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT => "NONFINITE_OUTPUT",
+        SUNSAFEPOINT_STATUS_MISALIGNED_POINTER => "MISALIGNED_POINTER",
         _ => "an undocumented status",
     }
 }
@@ -288,13 +291,15 @@ fn run_sequence((mut config, steps): (SunSafePointConfig, Vec<Step>), tally: &Ta
                 let sun_vector = Vector3::from(sun.vehSunPntBdy);
                 let config_after = config_bits(&config);
 
-                if status != SUNSAFEPOINT_STATUS_OK {
+                // The rule of the header: 0 and NONFINITE_SUN_VECTOR wrote the output, no other.
+                let written = [SUNSAFEPOINT_STATUS_OK, SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR].contains(&status);
+                if !written {
                     ensure(config_after == config_before, || format!("status {status} changed the config"))?;
                     ensure(message_bits(&out) == out_before, || format!("status {status} wrote the output"))?;
                 } else if !matches!(model, Model::Forged) {
                     let g = &out;
                     let all = message_bits(g).into_iter().map(f64::from_bits).all(f64::is_finite);
-                    ensure(all, || format!("status 0 with a non-finite output {g:?}"))?;
+                    ensure(all, || format!("status {status} with a non-finite output {g:?}"))?;
                     ensure(sigma_within_unit_ball(&Vector3::from(g.sigma_BR)), || format!("|σ| > 1: {g:?}"))?;
                     ensure(g.domega_RN_B == [0.0; 3], || "domega_RN_B not zero".into())?;
                     ensure((0..12).chain(16..17).all(|i| config_after[i] == config_before[i]), || {
@@ -313,9 +318,8 @@ fn run_sequence((mut config, steps): (SunSafePointConfig, Vec<Step>), tally: &Ta
                     Some(SUNSAFEPOINT_STATUS_NULL_POINTER)
                 } else if matches!(model, Model::NotReset) {
                     Some(SUNSAFEPOINT_STATUS_NOT_RESET)
-                } else if !finite(&sun_vector) {
-                    Some(SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR)
                 } else if !finite(&rate) {
+                    // Whatever the sun heading: the rate check wins over a non-finite heading.
                     Some(SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE)
                 } else {
                     None
@@ -334,8 +338,14 @@ fn run_sequence((mut config, steps): (SunSafePointConfig, Vec<Step>), tally: &Ta
                         match guidance::update(module, &sun_vector, &rate) {
                             Ok(u) => {
                                 let g = &u.guidance;
-                                ensure(status == SUNSAFEPOINT_STATUS_OK, || {
-                                    format!("status {status}, the core accepts")
+                                let want = if u.sun == SunHeading::NotFinite {
+                                    SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR
+                                } else {
+                                    SUNSAFEPOINT_STATUS_OK
+                                };
+                                ensure(status == want, || format!("status {status}, the core gives {:?}", u.sun))?;
+                                ensure((u.sun == SunHeading::NotFinite) != finite(&sun_vector), || {
+                                    "a finite sun heading marked not finite, or the reverse".into()
                                 })?;
                                 ensure(
                                     out.sigma_BR.map(f64::to_bits) == bits(&g.sigma_BR)
@@ -353,13 +363,15 @@ fn run_sequence((mut config, steps): (SunSafePointConfig, Vec<Step>), tally: &Ta
                                 format!("status {status}, the core refuses the output as non-finite")
                             })?,
                             Err(e) => {
-                                return Err(TestCaseError::fail(format!("the core refused finite inputs: {e:?}")))
+                                return Err(TestCaseError::fail(format!("the core refused a finite rate: {e:?}")))
                             }
                         }
                     }
                     (None, _) => ensure(
-                        [SUNSAFEPOINT_STATUS_OK, SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT].contains(&status),
-                        || format!("status {status} for finite inputs on an edited or forged config"),
+                        [SUNSAFEPOINT_STATUS_OK, SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR, SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT]
+                            .contains(&status)
+                            && (status != SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR || !finite(&sun_vector)),
+                        || format!("status {status} for a finite rate on an edited or forged config"),
                     )?,
                 }
             }
@@ -496,4 +508,121 @@ fn configs_are_independent_across_threads() {
         tally.record(format!("{THREADS} threads × 64 updates"));
         ensure(alone == together, || "a config's results depend on the others".into())
     });
+}
+
+/// The safe-mode rule (since 1.2.0): a sun heading with a NaN or infinite component, in
+/// any component, through either entry point, writes the memo's no-sun guidance (§1.2.2),
+/// bit for bit what a zero-length heading gives, leaves the telemetry of the last good
+/// update as it was, and returns NONFINITE_SUN_VECTOR. A non-finite body rate is refused
+/// with NONFINITE_BODY_RATE even then, and an overflowing no-sun rate error with
+/// NONFINITE_OUTPUT, both writing nothing.
+/// Verifies: SSP-SM-1, SSP-SM-2, SSP-SM-3
+#[test]
+fn nonfinite_sun_heading_writes_the_no_sun_guidance() {
+    let omega_RN_B = [0.0, 0.0, 0.1];
+    let mut config = SunSafePointConfig { sHatBdyCmd: [0.0, 0.0, 1.0], omega_RN_B, ..Default::default() };
+    // SAFETY: valid, exclusively borrowed config and messages, here and below.
+    assert_eq!(unsafe { SunSafePoint_reset(&mut config, 0) }, SUNSAFEPOINT_STATUS_OK);
+    let rate = [0.01, 0.5, -0.2];
+    let update = |config: &mut SunSafePointConfig, s: [f64; 3], w: [f64; 3], through_nav: bool| {
+        let sun = NavAttMsgPayload { vehSunPntBdy: s, ..Default::default() };
+        let nav = NavAttMsgPayload { omega_BN_B: w, ..Default::default() };
+        let imu = IMUSensorBodyMsgPayload { AngVelBody: w, ..Default::default() };
+        let mut out = att([f64::NAN; 12]);
+        let status = unsafe {
+            if through_nav {
+                SunSafePoint_updateNav(config, 0, &sun, &nav, &mut out)
+            } else {
+                SunSafePoint_update(config, 0, &sun, &imu, &mut out)
+            }
+        };
+        (status, out)
+    };
+    // A good update first, so that the telemetry has values to keep.
+    let (status, _) = update(&mut config, [1.0, 0.0, 0.0], rate, false);
+    assert_eq!(status, SUNSAFEPOINT_STATUS_OK);
+    let telemetry = config_bits(&config);
+    let (status, no_sun) = update(&mut config, [0.0; 3], rate, false);
+    assert_eq!(status, SUNSAFEPOINT_STATUS_OK);
+    assert_eq!(no_sun.sigma_BR, [0.0; 3]);
+    assert_eq!(no_sun.omega_RN_B, omega_RN_B);
+    assert_eq!(no_sun.omega_BR_B, [rate[0], rate[1], rate[2] - 0.1]);
+    assert_eq!(no_sun.domega_RN_B, [0.0; 3]);
+    for bad in [f64::NAN, -f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        for component in 0..3 {
+            for through_nav in [false, true] {
+                let mut s = [1.0, 0.0, 0.0];
+                s[component] = bad;
+                let (status, out) = update(&mut config, s, rate, through_nav);
+                assert_eq!(status, SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR, "{s:?}");
+                assert_eq!(message_bits(&out), message_bits(&no_sun), "{s:?}: not the no-sun guidance");
+                assert_eq!(config_bits(&config), telemetry, "{s:?}: the config changed");
+
+                // The rate check wins: nothing written.
+                let mut w = rate;
+                w[component] = bad;
+                let (status, out) = update(&mut config, s, w, through_nav);
+                assert_eq!(status, SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE, "{s:?}, {w:?}");
+                assert_eq!(message_bits(&out), message_bits(&att([f64::NAN; 12])), "{s:?}, {w:?}: written");
+                assert_eq!(config_bits(&config), telemetry);
+            }
+        }
+    }
+    // A no-sun rate error that overflows: refused, nothing written.
+    let mut overflowing = SunSafePointConfig { sHatBdyCmd: [0.0, 0.0, 1.0], omega_RN_B: [-f64::MAX, 0.0, 0.0], ..Default::default() };
+    assert_eq!(unsafe { SunSafePoint_reset(&mut overflowing, 0) }, SUNSAFEPOINT_STATUS_OK);
+    let before = config_bits(&overflowing);
+    let (status, out) = update(&mut overflowing, [f64::NAN, 0.0, 0.0], [f64::MAX, 0.0, 0.0], true);
+    assert_eq!(status, SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT);
+    assert_eq!(message_bits(&out), message_bits(&att([f64::NAN; 12])));
+    assert_eq!(config_bits(&overflowing), before);
+    // A config the update cannot use is still refused, whatever the heading.
+    let mut never_reset = SunSafePointConfig { sHatBdyCmd: [0.0, 0.0, 1.0], ..Default::default() };
+    assert_eq!(update(&mut never_reset, [f64::NAN, 0.0, 0.0], rate, false).0, SUNSAFEPOINT_STATUS_NOT_RESET);
+    let mut edited = config;
+    edited.minUnitMag = -1.0;
+    assert_eq!(update(&mut edited, [f64::NAN, 0.0, 0.0], rate, false).0, SUNSAFEPOINT_STATUS_INVALID_PARAMETER);
+}
+
+/// A pointer not aligned to its type (8 bytes) is refused with MISALIGNED_POINTER before
+/// anything is read through it or written, each argument of each entry point in turn.
+/// Verifies: SSP-ABI-11
+#[test]
+fn misaligned_pointers_are_refused() {
+    #[repr(C, align(8))]
+    struct Buffer([u8; 256]);
+    let mut buffer = Buffer([0xa5; 256]);
+    let base = buffer.0.as_mut_ptr();
+    // SAFETY: one byte into an 8-aligned buffer: in bounds, and never aligned to 8.
+    let odd = unsafe { base.add(1) };
+    let mut config = SunSafePointConfig { sHatBdyCmd: [0.0, 0.0, 1.0], ..Default::default() };
+    // SAFETY: valid values, or the misaligned pointer the entry points must refuse unread.
+    unsafe {
+        assert_eq!(SunSafePoint_reset(odd.cast(), 0), SUNSAFEPOINT_STATUS_MISALIGNED_POINTER);
+        assert_eq!(SunSafePoint_reset(&mut config, 0), SUNSAFEPOINT_STATUS_OK);
+    }
+    let sun = NavAttMsgPayload { vehSunPntBdy: [1.0, 0.0, 0.0], ..Default::default() };
+    let nav = NavAttMsgPayload::default();
+    let imu = IMUSensorBodyMsgPayload::default();
+    let mut out = att([f64::NAN; 12]);
+    let before = config_bits(&config);
+    for argument in 0..4 {
+        for through_nav in [false, true] {
+            let c: *mut SunSafePointConfig = if argument == 0 { odd.cast() } else { &mut config };
+            let s: *const NavAttMsgPayload = if argument == 1 { odd.cast_const().cast() } else { &sun };
+            let o: *mut AttGuidMsgPayload = if argument == 3 { odd.cast() } else { &mut out };
+            let status = unsafe {
+                if through_nav {
+                    SunSafePoint_updateNav(c, 0, s, if argument == 2 { odd.cast_const().cast() } else { &nav }, o)
+                } else {
+                    SunSafePoint_update(c, 0, s, if argument == 2 { odd.cast_const().cast() } else { &imu }, o)
+                }
+            };
+            assert_eq!(status, SUNSAFEPOINT_STATUS_MISALIGNED_POINTER, "argument {argument}");
+        }
+    }
+    assert!(buffer.0.iter().all(|&b| b == 0xa5), "the misaligned buffer was written");
+    assert_eq!(config_bits(&config), before);
+    assert_eq!(message_bits(&out), message_bits(&att([f64::NAN; 12])));
+    assert_eq!(status_name(SUNSAFEPOINT_STATUS_MISALIGNED_POINTER), "MISALIGNED_POINTER");
 }

@@ -16,7 +16,7 @@ use proptest::prelude::*;
 use proptest::sample::select;
 use proptest::test_runner::TestCaseError;
 use std::f64::consts::PI;
-use sunsafepoint::guidance::{self, Module, Parameters, ResetError, Update, UpdateError};
+use sunsafepoint::guidance::{self, Module, Parameters, ResetError, SunHeading, Update, UpdateError};
 use sunsafepoint::SunSafePoint;
 
 const POLICY_CASES: u32 = 4096;
@@ -32,6 +32,7 @@ fn reset_outcome(result: &Result<Module, ResetError>) -> String {
 fn update_outcome(result: &Result<Update, UpdateError>) -> String {
     match result {
         Ok(u) if u.sunAngleErr.is_some() => "update ok (sun)".into(),
+        Ok(u) if u.sun == SunHeading::NotFinite => "update ok (no sun: heading not finite)".into(),
         Ok(_) => "update ok (no sun)".into(),
         Err(e) => format!("update refused {e:?}"),
     }
@@ -123,7 +124,9 @@ fn commanded_axis_limit_is_exact() {
 }
 
 /// On any update: a refusal names the first bad input and leaves the module as it was;
-/// success gives finite outputs with |σ_BR| ≤ 1 that follow the memo's branches.
+/// success gives finite outputs with |σ_BR| ≤ 1 that follow the memo's branches. A sun
+/// heading with a NaN or infinite component is no refusal (since 1.2.0): it gives the no-sun
+/// guidance, marked `SunHeading::NotFinite`, unless the body rate is refused first.
 fn check_update((p, sun, rate): (Parameters, Vector3<f64>, Vector3<f64>), tally: &Tally) -> Result<(), TestCaseError> {
     let Ok(module) = guidance::reset(&p) else {
         tally.record("reset refused");
@@ -135,7 +138,9 @@ fn check_update((p, sun, rate): (Parameters, Vector3<f64>, Vector3<f64>), tally:
     let api_got = api.update(&sun, &rate);
     tally.record(update_outcome(&got));
     match (&got, &api_got) {
-        (Ok(u), Ok(g)) => ensure(guidance_bits(&u.guidance) == guidance_bits(g), || "API output differs".into())?,
+        (Ok(u), Ok(g)) => ensure(guidance_bits(&u.guidance) == guidance_bits(&g.guidance) && u.sun == g.sun, || {
+            "API output differs".into()
+        })?,
         (Err(a), Err(b)) => ensure(a == b, || "API status differs".into())?,
         _ => return Err(TestCaseError::fail("the Rust API and the core disagree")),
     }
@@ -143,9 +148,7 @@ fn check_update((p, sun, rate): (Parameters, Vector3<f64>, Vector3<f64>), tally:
     match got {
         Err(error) => {
             ensure(api_state(&api) == before, || "a refused update changed the module".into())?;
-            let want = if !finite(&sun) {
-                UpdateError::SunVector
-            } else if !finite(&rate) {
+            let want = if !finite(&rate) {
                 UpdateError::BodyRate
             } else {
                 UpdateError::Output
@@ -154,6 +157,7 @@ fn check_update((p, sun, rate): (Parameters, Vector3<f64>, Vector3<f64>), tally:
             if error == UpdateError::Output {
                 let no_sun_overflows = !finite(&(rate - q.omega_RN_B));
                 let plausible = match sun_available(&sun, q.minUnitMag) {
+                    _ if !finite(&sun) => no_sun_overflows,
                     Some(false) => no_sun_overflows,
                     Some(true) => rate_error_may_overflow(&rate, q.sunAxisSpinRate.abs()),
                     None => no_sun_overflows || rate_error_may_overflow(&rate, q.sunAxisSpinRate.abs()),
@@ -178,7 +182,12 @@ fn check_accepted(module: &Module, sun: &Vector3<f64>, rate: &Vector3<f64>, u: &
     ensure(u.sunMnvrVec.as_ref().is_none_or(finite), || "sunMnvrVec not finite".into())?;
 
     let available = u.sunAngleErr.is_some();
-    if let Some(want) = sun_available(sun, q.minUnitMag) {
+    ensure(available == u.sun.is_used(), || "sunAngleErr defined where the heading was not used".into())?;
+    // A non-finite heading gives the no-sun guidance, marked as such; a finite one never is.
+    ensure(finite(sun) != (u.sun == SunHeading::NotFinite), || format!("heading {sun:?} marked {:?}", u.sun))?;
+    if !finite(sun) {
+        ensure(!available, || "a non-finite sun heading was used".into())?;
+    } else if let Some(want) = sun_available(sun, q.minUnitMag) {
         ensure(available == want, || format!("sun available: {available}, |s| > minUnitMag says {want}"))?;
     }
     if !available {
@@ -588,4 +597,52 @@ fn rotation_strategy_gives_rotations() {
             )
         })
         .unwrap();
+}
+
+/// The safe-mode rule (since 1.2.0) in the core and the Rust API: a sun heading with a NaN
+/// or infinite component gives bit for bit the no-sun guidance of a heading too short to
+/// use (§1.2.2: σ = 0, ω_R/N = the search rate, ω_B/R = ω_B/N − ω_R/N, dω_R/N = 0), marked
+/// `SunHeading::NotFinite`, and leaves the telemetry as it was; the body rate is still
+/// checked first, and an overflowing no-sun rate error is still refused.
+/// Verifies: SSP-SM-1, SSP-SM-2, SSP-SM-3
+#[test]
+fn nonfinite_sun_heading_gives_the_no_sun_guidance() {
+    let parameters = Parameters { omega_RN_B: Vector3::new(0.0, 0.0, 0.1), minUnitMag: 0.1, ..Parameters::new(Vector3::z()) };
+    let module = guidance::reset(&parameters).unwrap();
+    let rate = Vector3::new(0.01, 0.5, -0.2);
+    let short = guidance::update(&module, &Vector3::new(0.05, 0.0, 0.0), &rate).unwrap();
+    assert_eq!(short.sun, SunHeading::BelowMinUnitMag);
+    assert_eq!(short.guidance.sigma_BR, Vector3::zeros());
+    assert_eq!(short.guidance.omega_RN_B, parameters.omega_RN_B);
+    assert_eq!(short.guidance.omega_BR_B, rate - parameters.omega_RN_B);
+    assert_eq!(short.guidance.domega_RN_B, Vector3::zeros());
+    let mut api = SunSafePoint::new(parameters).unwrap();
+    let good = api.update(&Vector3::x(), &rate).unwrap();
+    assert_eq!(good.sun, SunHeading::Used);
+    let telemetry = api_state(&api);
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        for component in 0..3 {
+            // Large and tiny headings go through the scaled path, ordinary ones not.
+            for size in [1.0, 1e-200, 1e200] {
+                let mut sun = Vector3::x() * size;
+                sun[component] = bad;
+                let u = guidance::update(&module, &sun, &rate).unwrap();
+                assert_eq!(u.sun, SunHeading::NotFinite);
+                assert_eq!(guidance_bits(&u.guidance), guidance_bits(&short.guidance), "{sun:?}");
+                assert_eq!((u.sunAngleErr, u.sunMnvrVec), (None, None));
+                let out = api.update(&sun, &rate).unwrap();
+                assert_eq!((guidance_bits(&out.guidance), out.sun), (guidance_bits(&short.guidance), SunHeading::NotFinite));
+                assert_eq!(api_state(&api), telemetry, "the telemetry changed");
+                let mut nan_rate = rate;
+                nan_rate[component] = bad;
+                assert_eq!(guidance::update(&module, &sun, &nan_rate), Err(UpdateError::BodyRate));
+                assert_eq!(api.update(&sun, &nan_rate), Err(UpdateError::BodyRate));
+            }
+        }
+    }
+    let overflowing =
+        guidance::reset(&Parameters { omega_RN_B: Vector3::new(-f64::MAX, 0.0, 0.0), ..Parameters::new(Vector3::z()) }).unwrap();
+    let nan = Vector3::new(f64::NAN, 0.0, 0.0);
+    assert_eq!(guidance::update(&overflowing, &nan, &Vector3::new(f64::MAX, 0.0, 0.0)), Err(UpdateError::Output));
+    assert!(!SunHeading::NotFinite.is_used() && !SunHeading::BelowMinUnitMag.is_used() && SunHeading::Used.is_used());
 }

@@ -32,7 +32,7 @@ fn c_name(status: i32) -> &'static str {
 #[test]
 fn every_header_status_is_named_as_the_header_spells_it() {
     let statuses = header_statuses();
-    assert_eq!(statuses.len(), 8, "OK and seven error statuses in the header");
+    assert_eq!(statuses.len(), 9, "OK, NONFINITE_SUN_VECTOR (output written) and seven refusals in the header");
     for (name, value) in &statuses {
         assert_eq!(status_name(*value).to_str().unwrap(), name);
         assert_eq!(c_name(*value), name);

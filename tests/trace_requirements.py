@@ -30,7 +30,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-AREAS = {"EQ", "BR", "RST", "TLM", "POL", "ABI", "BLD", "ACC", "DET", "FS", "BSK", "SL"}
+AREAS = {"EQ", "BR", "RST", "TLM", "POL", "ABI", "BLD", "ACC", "DET", "FS", "BSK", "SL", "SM"}
 ROW = re.compile(r"^\|\s*(SSP-[A-Z]+-[0-9]+)\s*\|(.*)\|([^|]*)\|\s*$")
 ID = re.compile(r"\bSSP-[A-Z]+-[0-9]+\b")
 VERIFIES = re.compile(r"Verifies:\s*(.*)")

@@ -4,8 +4,10 @@
  *   fill a work vector's fields from block parameters);
  * - one output function per update entry point, without the 64-bit callTime (the library
  *   does not use it), so no LCT specification carries a 64-bit type.
- * The guidance output is written only when the status is SUNSAFEPOINT_STATUS_OK; the block
- * declares it conditionally written, so its memory holds the last good command. */
+ * The guidance output is written when the status is SUNSAFEPOINT_STATUS_OK or
+ * SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR (a sun heading that is not finite: the output then
+ * holds the no-sun guidance, the search rate) and on no other status; the block declares it
+ * conditionally written, so on a refused step its memory holds the last written command. */
 #ifndef SUNSAFEPOINT_LCT_H
 #define SUNSAFEPOINT_LCT_H
 

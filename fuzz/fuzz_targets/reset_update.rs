@@ -2,8 +2,9 @@
 //! `SunSafePoint_updateNav` over arbitrary bytes. The bytes become a config (every field a
 //! double), then a sequence of resets, updates and in-place config edits, with NULL for
 //! any pointer. Each call is checked against the input policy (docs/input-policy.md); a violation aborts, and
-//! libFuzzer saves the input. Accepted updates are also compared, bit for bit, with the
-//! Rust API on the same parameters.
+//! libFuzzer saves the input. Written updates (status 0, and status 5: since 1.2.0 a sun
+//! heading that is not finite gets the no-sun guidance) are also compared, bit for bit,
+//! with the Rust API on the same parameters; every other status must write nothing.
 //!
 //! At exit the target prints how many calls it made and which statuses they returned.
 
@@ -17,8 +18,8 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Once;
 use sunsafepoint::ffi::*;
 use sunsafepoint::{
-    AttGuidMsgPayload, IMUSensorBodyMsgPayload, NavAttMsgPayload, Parameters, SunSafePoint, SunSafePointConfig,
-    UpdateError, SUNSAFEPOINT_RESET_DONE,
+    AttGuidMsgPayload, IMUSensorBodyMsgPayload, NavAttMsgPayload, Parameters, SunHeading, SunSafePoint,
+    SunSafePointConfig, UpdateError, SUNSAFEPOINT_RESET_DONE,
 };
 
 /// Values at the policy's edges, reachable with two bytes instead of eight.
@@ -71,7 +72,7 @@ impl Input<'_> {
 }
 
 /// Calls per status: row 0 resets, row 1 updates; column = status (8 = undocumented).
-static CALLS: [[AtomicU64; 9]; 2] = [const { [const { AtomicU64::new(0) }; 9] }; 2];
+static CALLS: [[AtomicU64; 10]; 2] = [const { [const { AtomicU64::new(0) }; 10] }; 2];
 
 extern "C" {
     fn atexit(callback: extern "C" fn()) -> i32;
@@ -87,10 +88,11 @@ extern "C" fn report() {
         "NONFINITE_SUN_VECTOR",
         "NONFINITE_BODY_RATE",
         "NONFINITE_OUTPUT",
+        "MISALIGNED_POINTER",
         "undocumented",
     ];
     for (row, call) in ["reset", "update"].iter().enumerate() {
-        let counts: Vec<String> = (0..9)
+        let counts: Vec<String> = (0..10)
             .filter_map(|i| match CALLS[row][i].load(Ordering::Relaxed) {
                 0 => None,
                 n => Some(format!("{}: {n}", names[i])),
@@ -102,7 +104,7 @@ extern "C" fn report() {
 }
 
 fn record(row: usize, status: i32) {
-    CALLS[row][status.clamp(0, 8) as usize].fetch_add(1, Ordering::Relaxed);
+    CALLS[row][status.clamp(0, 9) as usize].fetch_add(1, Ordering::Relaxed);
 }
 
 fn config_bits(c: &SunSafePointConfig) -> [u64; 17] {
@@ -278,13 +280,16 @@ fuzz_target!(|data: &[u8]| {
                     Some(SUNSAFEPOINT_STATUS_NULL_POINTER)
                 } else if !reset_done {
                     Some(SUNSAFEPOINT_STATUS_NOT_RESET)
-                } else if !finite(&sun.vehSunPntBdy) {
-                    Some(SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR)
                 } else if !finite(&rate) {
+                    // Whatever the sun heading: the rate is refused first.
                     Some(SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE)
                 } else {
                     None
                 };
+                // Since 1.2.0 a non-finite sun heading is no refusal: the no-sun guidance is
+                // written with NONFINITE_SUN_VECTOR, and only then.
+                let sun_finite = finite(&sun.vehSunPntBdy);
+                let written = matches!(status, SUNSAFEPOINT_STATUS_OK | SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR);
                 // A config edited in place since its reset may also be refused as such.
                 let refused_as_edited = api.is_none()
                     && matches!(
@@ -295,9 +300,15 @@ fuzz_target!(|data: &[u8]| {
                 match expected {
                     _ if refused_as_edited => {}
                     Some(want) => assert_eq!(status, want),
-                    None => assert!(matches!(status, SUNSAFEPOINT_STATUS_OK | SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT)),
+                    None if sun_finite => {
+                        assert!(matches!(status, SUNSAFEPOINT_STATUS_OK | SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT))
+                    }
+                    None => assert!(matches!(
+                        status,
+                        SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR | SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT
+                    )),
                 }
-                if status != SUNSAFEPOINT_STATUS_OK {
+                if !written {
                     assert_eq!(before, after, "status {status} changed the config");
                     assert_eq!(out_before, message_bits(&out), "status {status} wrote the output");
                 } else if !forged {
@@ -312,8 +323,15 @@ fuzz_target!(|data: &[u8]| {
                 // Same parameters, same inputs: the Rust API gives the same answer.
                 if let (None, Some(module)) = (expected, api.as_mut()) {
                     match module.update(&Vector3::from(sun.vehSunPntBdy), &Vector3::from(rate)) {
-                        Ok(g) => {
-                            assert_eq!(status, SUNSAFEPOINT_STATUS_OK);
+                        Ok(update) => {
+                            let g = update.guidance;
+                            let want_status = if update.sun == SunHeading::NotFinite {
+                                SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR
+                            } else {
+                                SUNSAFEPOINT_STATUS_OK
+                            };
+                            assert_eq!(status, want_status);
+                            assert_eq!(sun_finite, update.sun != SunHeading::NotFinite);
                             let want = AttGuidMsgPayload {
                                 sigma_BR: g.sigma_BR.into(),
                                 omega_BR_B: g.omega_BR_B.into(),

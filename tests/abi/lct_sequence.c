@@ -9,12 +9,14 @@
  * its states calls initialize conditions again mid-run. Through both entry points:
  * - accepted steps give the memo's values (checks 1 and 2, and check 1's geometry about
  *   another axis with a spin rate);
- * - a refused step leaves y1 bit for bit as the last accepted step left it;
+ * - a NaN sun heading (since 1.2.0) gives y2 = SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR
+ *   with y1 written: the no-sun guidance of check 2, also right after a reset;
+ * - a refused step (a NaN body rate) leaves y1 bit for bit as the last written step left it;
  * - a parameter edited during the run changes nothing until the next reset, which applies it;
  * - a reset zeroes y1, and with invalid parameters every step reports NOT_RESET on y2 and
  *   leaves y1 zero.
  *
- * Verifies: SSP-SL-1, SSP-SL-2, SSP-SL-3, SSP-SL-5 */
+ * Verifies: SSP-SL-1, SSP-SL-2, SSP-SL-3, SSP-SL-5, SSP-SL-6 */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -125,12 +127,16 @@ static void run(Wiring wiring) {
     held = model.block_io.y1;
 
     output(&model, wiring, sun_nan, NOMINAL_RATE);
-    check(model.block_io.y2 == SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR, wiring, "step 2: a NaN sun heading accepted");
-    check(memcmp(&model.block_io.y1, &held, sizeof held) == 0, wiring, "step 2: refused, but y1 changed");
+    check(model.block_io.y2 == SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR &&
+              guidance_is(&model.block_io.y1, zero, SEARCH_RATE),
+          wiring, "step 2: a NaN sun heading did not give the no-sun guidance");
+    check(memcmp(&model.block_io.y1, &held, sizeof held) != 0, wiring, "step 2: y1 not written");
+    held = model.block_io.y1;
 
     output(&model, wiring, sun_faint, NOMINAL_RATE);
     check(model.block_io.y2 == SUNSAFEPOINT_STATUS_OK && guidance_is(&model.block_io.y1, zero, SEARCH_RATE),
           wiring, "step 3: not memo check 2");
+    check(memcmp(&model.block_io.y1, &held, sizeof held) == 0, wiring, "step 3: not the guidance of step 2");
     held = model.block_io.y1;
 
     output(&model, wiring, sun, rate_nan);
@@ -148,8 +154,13 @@ static void run(Wiring wiring) {
     initialize_conditions(&model);
     check(all_zero_bytes(&model.block_io.y1), wiring, "reset did not zero y1");
     output(&model, wiring, sun_nan, NOMINAL_RATE);
-    check(model.block_io.y2 == SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR && all_zero_bytes(&model.block_io.y1),
-          wiring, "step 6: refused after the reset, but y1 changed");
+    check(model.block_io.y2 == SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR &&
+              guidance_is(&model.block_io.y1, zero, SEARCH_RATE),
+          wiring, "step 6: a NaN sun heading after the reset did not give the no-sun guidance");
+    output(&model, wiring, sun_nan, rate_nan);
+    check(model.block_io.y2 == SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE &&
+              guidance_is(&model.block_io.y1, zero, SEARCH_RATE),
+          wiring, "step 6b: a NaN sun heading and body rate changed y1");
     output(&model, wiring, sun, NOMINAL_RATE);
     check(model.block_io.y2 == SUNSAFEPOINT_STATUS_OK &&
               guidance_is(&model.block_io.y1, sigma_about_b3, spin_about_sun),

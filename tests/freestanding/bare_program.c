@@ -149,10 +149,12 @@ int bare_main(void) {
     check(vector_near(out.omega_RN_B, 0.0, 0.0, 0.1, 0.0), "no-sun omega_RN_B");
     check(vector_near(out.omega_BR_B, 0.01, 0.50, -0.20 - 0.1, 0.0), "no-sun omega_BR_B");
 
-    /* Bad input is refused and leaves the output as it was. */
+    /* A NaN sun heading gets the no-sun guidance, written, with its own status; a NULL
+     * pointer is refused. */
     sun.vehSunPntBdy[0] = 1.0 / 0.0 * 0.0; /* NaN, without libm */
+    out.omega_RN_B[2] = 0.0;
     check(SunSafePoint_update(&config, 0, &sun, &imu, &out) == SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR, "NaN sun");
-    check(vector_near(out.omega_RN_B, 0.0, 0.0, 0.1, 0.0), "output kept after NaN sun");
+    check(vector_near(out.omega_RN_B, 0.0, 0.0, 0.1, 0.0), "no-sun guidance after NaN sun");
     check(SunSafePoint_updateNav(&config, 0, &sun, NULL, &out) == SUNSAFEPOINT_STATUS_NULL_POINTER, "NULL rate");
     check(same_text(SunSafePoint_statusName(SUNSAFEPOINT_STATUS_NULL_POINTER), "SUNSAFEPOINT_STATUS_NULL_POINTER"),
           "status name");
