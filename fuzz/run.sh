@@ -6,11 +6,14 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 seconds="${1:-20}"
-cargo build --release --quiet
+# The host's own triple, given explicitly so that the coverage flags of .cargo/config.toml
+# stay off build scripts (which would not link with them).
+host="$(rustc -vV | sed -n 's/^host: //p')"
+cargo build --release --quiet --locked --target "$host"
 mkdir -p corpus/reset_update artifacts
 log="$(mktemp)"
 trap 'rm -f "$log"' EXIT
-if ./target/x86_64-unknown-linux-gnu/release/reset_update -max_total_time="$seconds" -print_final_stats=1 \
+if "./target/$host/release/reset_update" -max_total_time="$seconds" -print_final_stats=1 \
     -artifact_prefix=artifacts/ corpus/reset_update > "$log" 2>&1; then
     grep -E '^(Done [0-9]+ runs|stat::number_of_executed_units|fuzz (reset|update) calls)' "$log"
 else
