@@ -18,7 +18,7 @@ const HELP: &str = "\
 Closed-loop safe-mode run of sunsafepoint: a rigid spacecraft (I = diag(900, 800, 600) kg m^2)
 points +b3 at the sun, searches through an eclipse, and reacquires the sun.
 
-Usage: cargo run --release --example safe_mode -- [OPTIONS]
+Usage: cargo run --release -p safe-mode -- [OPTIONS]
 
 Options (default in brackets):
   --duration S        simulated time [s] [2500]
@@ -150,6 +150,23 @@ fn write_csv(path: &Path, scenario: &Scenario, samples: &[Sample], interval: f64
     out.flush()
 }
 
+/// The options that take a value, as the help lists them.
+const VALUE_OPTIONS: [&str; 13] = [
+    "--duration",
+    "--step",
+    "--out-dir",
+    "--k",
+    "--p",
+    "--torque-limit",
+    "--eclipse-start",
+    "--eclipse-end",
+    "--search-rate",
+    "--spin",
+    "--noise",
+    "--seed",
+    "--csv-interval",
+];
+
 /// Parses the flags; `Ok(None)` asks for the help text.
 fn parse(mut args: impl Iterator<Item = String>) -> Result<Option<Options>, String> {
     let mut s = Scenario::default();
@@ -158,6 +175,10 @@ fn parse(mut args: impl Iterator<Item = String>) -> Result<Option<Options>, Stri
     while let Some(flag) = args.next() {
         if flag == "-h" || flag == "--help" {
             return Ok(None);
+        }
+        // An unknown option is named as such, before any value is looked for.
+        if !VALUE_OPTIONS.contains(&flag.as_str()) {
+            return Err(format!("unknown option {flag}"));
         }
         let value = args.next().ok_or_else(|| format!("{flag} needs a value"))?;
         let number = || {
@@ -210,4 +231,37 @@ fn parse(mut args: impl Iterator<Item = String>) -> Result<Option<Options>, Stri
         out_dir,
         csv_interval,
     }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse_args(args: &[&str]) -> Result<Option<Options>, String> {
+        parse(args.iter().map(|a| a.to_string()))
+    }
+
+    /// Unknown options are named as unknown (with or without a value after them), a known
+    /// one without its value says so, and every option the help lists is accepted.
+    /// Verifies: SSP-BLD-6
+    #[test]
+    fn unknown_options_are_named_unknown() {
+        assert_eq!(parse_args(&["--bogus"]).err().as_deref(), Some("unknown option --bogus"));
+        assert_eq!(parse_args(&["--bogus", "1"]).err().as_deref(), Some("unknown option --bogus"));
+        assert_eq!(parse_args(&["--duration"]).err().as_deref(), Some("--duration needs a value"));
+        assert!(matches!(parse_args(&["--help"]), Ok(None)));
+        for option in VALUE_OPTIONS {
+            assert!(HELP.contains(&format!("  {option} ")), "{option} is not in the help");
+            let value = match option {
+                "--seed" => "3",
+                "--noise" => "0.001",
+                _ => "1",
+            };
+            let mut args = vec![option, value];
+            if option == "--eclipse-end" {
+                args.extend(["--eclipse-start", "0"]);
+            }
+            assert!(matches!(parse_args(&args), Ok(Some(_))), "{option} {value} refused");
+        }
+    }
 }
