@@ -7,7 +7,9 @@
 # addon, line coverage of src/ (cargo-tarpaulin), the CMake build with its CTest suite, the
 # C tests again under ASan and UBSan, a short fuzz run, builds and installs the Basilisk
 # extension (basilisk/), and runs the cross-language tests against Basilisk (the
-# extension's among them) with the requirements trace (pytest).
+# extension's among them) with the requirements trace (pytest). Every cargo build is
+# --locked, and the run ends by checking that it left the working tree clean (no lockfile
+# or generated file changed, nothing untracked that .gitignore does not name).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -20,6 +22,8 @@ export PATH="$PWD/.venv/bin:$PATH"
 
 step "cargo test"
 cargo test --locked
+# The main job's own package (not a default member; only its own dependencies).
+cargo test --locked -p safe-mode
 
 step "Rust static analysis (clippy and rustdoc, warnings are errors)"
 cargo clippy --locked --all-targets -- -D warnings
@@ -67,5 +71,12 @@ step "Basilisk extension (basilisk/): build and install sunsafepoint-bsk"
 
 step "Cross-language tests against Basilisk 2.12.1 and exact arithmetic, the extension, and the requirements trace (pytest)"
 pytest -q tests/python
+
+step "Working tree clean (lockfiles current, nothing generated into the sources)"
+dirty="$(git status --porcelain)"
+if [ -n "$dirty" ]; then
+    printf 'the test command changed the working tree:\n%s\n' "$dirty" >&2
+    exit 1
+fi
 
 step "done"

@@ -10,7 +10,7 @@ use std::process::Command;
 fn static_library(root: &Path) -> PathBuf {
     let target_dir = root.join("target/c-abi-tests");
     let status = Command::new(env!("CARGO"))
-        .args(["build", "--package", "sunsafepoint-capi", "--lib", "--quiet", "--manifest-path"])
+        .args(["build", "--locked", "--package", "sunsafepoint-capi", "--lib", "--quiet", "--manifest-path"])
         .arg(root.join("Cargo.toml"))
         .arg("--target-dir")
         .arg(&target_dir)
