@@ -4,10 +4,13 @@
  *
  * Units: rad, rad/s, rad/s^2. Vectors ending in _B are in body-frame components; X_BR is
  * B relative to R. Attitudes are MRPs with |sigma| <= 1. SunSafePoint_reset and the update
- * functions return SUNSAFEPOINT_STATUS_OK (0) or one of the SUNSAFEPOINT_STATUS_* error
- * codes below; on an error an update writes nothing, and a reset only marks the config
- * unusable. Functions neither allocate nor keep global state: separate configs may be used
- * from separate threads.
+ * functions return one of the SUNSAFEPOINT_STATUS_* codes below. The rule for an update:
+ * SUNSAFEPOINT_STATUS_OK and SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR (the sun heading was
+ * not finite; the no-sun guidance was written) mean the output message was written; every
+ * other status means nothing was written. A failed reset only marks the config unusable.
+ * Every pointer argument must be aligned to its type (8 bytes for each struct here); a
+ * misaligned one is refused with SUNSAFEPOINT_STATUS_MISALIGNED_POINTER. Functions neither
+ * allocate nor keep global state: separate configs may be used from separate threads.
  */
 
 #ifndef SUNSAFEPOINT_H
