@@ -10,7 +10,11 @@ void copy3(double to[3], const double from[3]) { std::memcpy(to, from, 3 * sizeo
 
 SunSafePointModule::SunSafePointModule() = default;
 
-void SunSafePointModule::SelfInit() { AttGuidMsg_C_init(&this->attGuidanceOutMsg); }
+void SunSafePointModule::SelfInit() {
+    AttGuidMsg_C_init(&this->attGuidanceOutMsg);
+    this->published = false;
+    this->lastStatus = -1;
+}
 
 void SunSafePointModule::copyParametersIn() {
     copy3(this->config.sHatBdyCmd, this->sHatBdyCmd);
@@ -47,28 +51,85 @@ void SunSafePointModule::Reset(uint64_t currentSimNanos) {
     }
     copy3(this->sHatBdyCmd, this->config.sHatBdyCmd);
     copy3(this->eHat180_B, this->config.eHat180_B);
+    this->lastStatus = -1;
 }
 
 /* Reads both inputs as Basilisk's module does (an input linked but never written reads
- * as zeros, with the messaging layer's own error print), then computes the guidance. A
- * refused update is logged as a warning with the status's name; the output message is
- * not written, so it keeps its last good value and time tag, and the simulation goes on. */
+ * as zeros, with the messaging layer's own error print), then computes the guidance. The
+ * library's rule: on SUNSAFEPOINT_STATUS_OK and SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR (a
+ * sun heading that is not finite: the no-sun guidance, the search rate) it wrote the
+ * output, which is published; on every other status it wrote nothing, and the message
+ * keeps its last value and time tag while the simulation goes on. */
 void SunSafePointModule::UpdateState(uint64_t currentSimNanos) {
     const NavAttMsgPayload sun = NavAttMsg_C_read(&this->sunDirectionInMsg);
     const NavAttMsgPayload nav = NavAttMsg_C_read(&this->imuInMsg);
     this->copyParametersIn();
     AttGuidMsgPayload out{};
     const int32_t status = SunSafePoint_updateNav(&this->config, currentSimNanos, &sun, &nav, &out);
-    if (status != SUNSAFEPOINT_STATUS_OK) {
-        this->bskLogger.bskLog(BSK_WARNING,
-                               "sunSafePoint %s: update at %.9f s refused (%s); attGuidanceOutMsg keeps its "
-                               "last good value",
-                               this->ModelTag.c_str(), static_cast<double>(currentSimNanos) * 1e-9,
-                               SunSafePoint_statusName(status));
-        return;
+    const bool written = status == SUNSAFEPOINT_STATUS_OK || status == SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR;
+    if (written) {
+        this->sunAngleErr = this->config.sunAngleErr;
+        copy3(this->sunMnvrVec, this->config.sunMnvrVec);
+        this->attGuidanceOutBuffer = out;
+        AttGuidMsg_C_write(&this->attGuidanceOutBuffer, &this->attGuidanceOutMsg, this->moduleID, currentSimNanos);
+        this->published = true;
+        this->publishedNanos = currentSimNanos;
     }
-    this->sunAngleErr = this->config.sunAngleErr;
-    copy3(this->sunMnvrVec, this->config.sunMnvrVec);
-    this->attGuidanceOutBuffer = out;
-    AttGuidMsg_C_write(&this->attGuidanceOutBuffer, &this->attGuidanceOutMsg, this->moduleID, currentSimNanos);
+    if (status != this->lastStatus) {
+        this->logChange(status, currentSimNanos);
+        this->lastStatus = status;
+    }
+}
+
+namespace {
+
+/* What the user can do about a status that wrote nothing (short: with the rest, a log line
+ * must fit BSKLogger's 255 characters). */
+const char *remedy(int32_t status) {
+    switch (status) {
+    case SUNSAFEPOINT_STATUS_NOT_RESET:
+        return "Reset with valid parameters";
+    case SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS:
+        return "Reset after fixing sHatBdyCmd";
+    case SUNSAFEPOINT_STATUS_INVALID_PARAMETER:
+        return "Reset after fixing minUnitMag or smallAngle";
+    case SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE:
+        return "check the rate source of imuInMsg";
+    case SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT:
+        return "check the body rate, omega_RN_B and sunAxisSpinRate";
+    default:
+        return "see sunsafepoint.h";
+    }
+}
+
+}  // namespace
+
+/* One log line when the condition changes (not at every step it lasts): what was
+ * published, and what the user can do. */
+void SunSafePointModule::logChange(int32_t status, uint64_t currentSimNanos) {
+    const double t = static_cast<double>(currentSimNanos) * 1e-9;
+    const char *tag = this->ModelTag.c_str();
+    const char *name = SunSafePoint_statusName(status);
+    if (status == SUNSAFEPOINT_STATUS_OK) {
+        if (this->lastStatus != -1) {
+            this->bskLogger.bskLog(BSK_INFORMATION,
+                                   "sunSafePoint %s: %.3f s: update succeeds again (after %s); publishing the "
+                                   "guidance from the sun heading",
+                                   tag, t, SunSafePoint_statusName(this->lastStatus));
+        }
+    } else if (status == SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR) {
+        this->bskLogger.bskLog(BSK_WARNING,
+                               "sunSafePoint %s: %.3f s: sun heading not finite (%s); publishing the no-sun "
+                               "guidance (search rate) until it is: check the sensor feeding sunDirectionInMsg",
+                               tag, t, name);
+    } else if (this->published) {
+        this->bskLogger.bskLog(BSK_WARNING,
+                               "sunSafePoint %s: %.3f s: update refused (%s); holding the guidance published at "
+                               "%.3f s: %s",
+                               tag, t, name, static_cast<double>(this->publishedNanos) * 1e-9, remedy(status));
+    } else {
+        this->bskLogger.bskLog(BSK_WARNING,
+                               "sunSafePoint %s: %.3f s: update refused (%s); nothing published yet: %s", tag, t,
+                               name, remedy(status));
+    }
 }

@@ -34,9 +34,9 @@ class SunSafePointModule : public SysModel {
     NavAttMsg_C sunDirectionInMsg{};  //!< sun heading in vehSunPntBdy
     NavAttMsg_C imuInMsg{};           //!< body rate in omega_BN_B
     AttGuidMsg_C attGuidanceOutMsg{};  //!< attitude guidance output
-    AttGuidMsgPayload attGuidanceOutBuffer{};  //!< last good output, held when an update is refused
+    AttGuidMsgPayload attGuidanceOutBuffer{};  //!< last output published, held when an update is refused
 
-    BSKLogger bskLogger;  //!< refused updates are logged here as warnings, Reset errors as errors
+    BSKLogger bskLogger;  //!< changes of condition logged here (warnings, recovery as information), Reset errors as errors
 
   private:
     /* The library's config: parameters are copied in from the members above before each
@@ -44,7 +44,14 @@ class SunSafePointModule : public SysModel {
      * back after a successful one. */
     SunSafePointConfig config{};
 
+    /* The status of the last update, -1 before the first since SelfInit or Reset: a
+     * condition is logged when it starts, not at every step it lasts. */
+    int32_t lastStatus = -1;
+    bool published = false;      /* attGuidanceOutMsg written since SelfInit */
+    uint64_t publishedNanos = 0;  /* [ns] when it was last written */
+
     void copyParametersIn();
+    void logChange(int32_t status, uint64_t currentSimNanos);
 };
 
 #endif

@@ -25,10 +25,12 @@ CSS_NORMALS_B = [[sx / math.sqrt(3), sy / math.sqrt(3), sz / math.sqrt(3)]
                  for sx in (1, -1) for sy in (1, -1) for sz in (1, -1)]
 
 
-def fly(guidance_class, duration, sun_source="simpleNav"):
+def fly(guidance_class, duration, sun_source="simpleNav", parameters=None, nan_sun=()):
     """Flies the loop for `duration` seconds and returns the time tags [s], the attitude
-    sigma_BN and rate omega_BN_B of the spacecraft, and the guidance output sigma_BR, each
-    recorded every step."""
+    sigma_BN and rate omega_BN_B of the spacecraft, and the guidance output sigma_BR and
+    omega_RN_B, each recorded every step. `parameters` override GUIDANCE's. During each
+    interval [start, end) [s] of `nan_sun` the guidance reads a sun heading of NaNs (a failed
+    sun sensor) instead of simpleNav's."""
     sim = SimulationBaseClass.SimBaseClass()
     process = sim.CreateNewProcess("process")
     process.addTask(sim.CreateNewTask("task", macros.sec2nano(STEP)))
@@ -58,7 +60,7 @@ def fly(guidance_class, duration, sun_source="simpleNav"):
 
     guidance = guidance_class()
     guidance.ModelTag = "sunSafePoint"
-    for name, value in GUIDANCE.items():
+    for name, value in {**GUIDANCE, **(parameters or {})}.items():
         setattr(guidance, name, value)
     guidance.imuInMsg.subscribeTo(nav.attOutMsg)
 
@@ -121,11 +123,29 @@ def fly(guidance_class, duration, sun_source="simpleNav"):
     sim.AddModelToTask("task", state_log)
     sim.AddModelToTask("task", guidance_log)
 
-    sim.InitializeSimulation()
-    sim.ConfigureStopTime(macros.sec2nano(duration))
-    sim.ExecuteSimulation()
+    failed = messaging.NavAttMsgPayload()
+    failed.vehSunPntBdy = [math.nan, math.nan, math.nan]
+    failed_msg = messaging.NavAttMsg().write(failed)
+    keep.append(failed_msg)
+    # Segments of the run, each [start, end) with the sun heading good or failed; the source
+    # is switched between them (the guidance's first step of a segment runs at its start).
+    edges = sorted({0.0, float(duration) + STEP, *[t for interval in nan_sun for t in interval]})
+    segments = [(a, b) for a, b in zip(edges, edges[1:]) if a < duration + STEP]
+
+    def failed_at(t):
+        return any(start <= t < end for start, end in nan_sun)
+
+    for i, (start, end) in enumerate(segments):
+        source = failed_msg if failed_at(start) else nav.attOutMsg
+        if sun_source == "simpleNav":
+            guidance.sunDirectionInMsg.subscribeTo(source)
+        if i == 0:
+            sim.InitializeSimulation()
+        sim.ConfigureStopTime(macros.sec2nano(min(end, duration + STEP) - STEP))
+        sim.ExecuteSimulation()
     return dict(t=state_log.times() * 1e-9, sigma_BN=np.array(state_log.sigma_BN),
-                omega_BN_B=np.array(state_log.omega_BN_B), sigma_BR=np.array(guidance_log.sigma_BR), keep=keep)
+                omega_BN_B=np.array(state_log.omega_BN_B), sigma_BR=np.array(guidance_log.sigma_BR),
+                omega_RN_B=np.array(guidance_log.omega_RN_B), keep=keep)
 
 
 def sun_angle(sigma_BN):

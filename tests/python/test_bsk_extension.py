@@ -1,8 +1,9 @@
 """The Basilisk extension (basilisk/, installed as sunsafepoint-bsk) as a drop-in for
 Basilisk 2.12.1's sunSafePoint: the same attributes, messages and Reset errors, the memo's
 unit cases through a Basilisk simulation with both modules side by side in one process,
-input reading as Basilisk reads, refused updates logged with the output held, and our
-answers where Basilisk's are wrong."""
+input reading as Basilisk reads, refused updates logged once with the output held, a
+non-finite sun heading publishing the no-sun guidance, and our answers where Basilisk's
+are wrong."""
 
 import importlib.metadata
 import math
@@ -282,14 +283,14 @@ def test_inputs_linked_but_never_written_read_as_basilisks():
     assert ours["omega_RN_B"] == NOMINAL["omega_RN_B"] and ours["sigma_BR"] == (0.0, 0.0, 0.0)
 
 
-@pytest.mark.parametrize("field, bad, status", [
-    ("sun", (math.nan, 0.0, 1.0), "SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR"),
-    ("rate", (0.0, math.inf, 0.0), "SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE"),
-])
-def test_refused_update_mid_run_is_logged_and_the_output_held(capfd, field, bad, status):
-    """A NaN sun heading (or an infinite rate) for two steps in the middle of a run: each
-    refused update logs a warning naming the status, the output message keeps its last good
-    value and time tag, the run goes on, and the first good input after it is used.
+@pytest.mark.parametrize("bad", [(0.0, math.inf, 0.0), (math.nan, 0.0, 0.0)])
+def test_refused_update_mid_run_is_logged_and_the_output_held(capfd, bad):
+    """A non-finite body rate for two steps in the middle of a run: the refusal logs one
+    warning (not one per step) naming the status, what is published (the last guidance, and
+    when) and what to do; the output message keeps its last value and time tag, the run goes
+    on, and the first good input after it is used, with one line saying so. (Until 1.1.0 a
+    NaN sun heading was refused like this; since 1.2.0 it publishes the no-sun guidance,
+    below.)
     Verifies: SSP-BSK-7"""
     sim = Simulation(NOMINAL, kinds=("extension",))
     module = sim.modules["extension"]
@@ -301,22 +302,97 @@ def test_refused_update_mid_run_is_logged_and_the_output_held(capfd, field, bad,
     held_time = module.attGuidanceOutMsg.header.timeWritten
     capfd.readouterr()
     for _ in range(2):
-        if field == "sun":
-            sim.write(bad)
-        else:
-            sim.write(good, bad)
+        sim.write((math.nan, 0.0, 0.0), bad)  # the sun heading too: the rate's refusal wins
         sim.step()
         assert sim.output("extension") == held
         assert module.attGuidanceOutMsg.header.timeWritten == held_time
     log = capfd.readouterr().out
     warnings = [line for line in log.splitlines() if "BSK_WARNING" in line]
-    assert len(warnings) == 2 and all(status in line and "sunSafePoint_extension" in line for line in warnings), log
+    assert len(warnings) == 1, log
+    assert "SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE" in warnings[0] and "sunSafePoint_extension" in warnings[0]
+    assert "holding the guidance published at 0.000 s" in warnings[0] and "imuInMsg" in warnings[0]
     sim.write((0.0, 0.0, 2.0))
     sim.step()
     assert sim.output("extension")["sigma_BR"] == (0.0, 0.0, 0.0)
     assert module.attGuidanceOutMsg.header.timeWritten == 3 * STEP
     recorded = [tuple(row) for row in sim.recorders["extension"].sigma_BR]
     assert recorded[1] == recorded[2] == recorded[0] == held["sigma_BR"]
+    assert "succeeds again (after SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE)" in capfd.readouterr().out
+
+
+def test_a_refusal_before_anything_was_published_says_so(capfd):
+    """A non-finite rate from the first step: one warning, saying nothing has been published
+    yet and what to check (the recorder warns, as it does for any unwritten message).
+    Verifies: SSP-BSK-7"""
+    sim = Simulation(NOMINAL, kinds=("extension",))
+    sim.start()
+    capfd.readouterr()
+    for _ in range(2):
+        sim.write((1.0, 0.0, 0.0), (math.nan, 0.0, 0.0))
+        sim.step()
+    log = capfd.readouterr().out.splitlines()
+    warnings = [line for line in log if "BSK_WARNING" in line and "sunSafePoint_extension" in line]
+    assert len(warnings) == 1 and "nothing published yet: check the rate source of imuInMsg" in warnings[0], log
+
+
+@pytest.mark.parametrize("bad", [(math.nan, 0.0, 1.0), (0.0, math.inf, 0.0), (0.0, 0.0, -math.inf)])
+def test_nonfinite_sun_heading_publishes_the_no_sun_guidance(capfd, bad):
+    """A NaN or infinite sun heading from the first step, then for three steps mid-run: each
+    step publishes the no-sun guidance (sigma_BR = 0, the search rate), with a new time tag,
+    the telemetry as it was; one warning when the failure starts, saying what is published
+    and what to check, one line when the heading is back. For a NaN heading Basilisk's
+    module gives the same output (it takes NaN as no sun; an infinite one it hands on as NaN).
+    Verifies: SSP-BSK-11"""
+    sim = Simulation(NOMINAL)
+    module = sim.modules["extension"]
+    sim.start()
+    no_sun = {"sigma_BR": (0.0, 0.0, 0.0), "omega_BR_B": tuple(w - r for w, r in zip(OMEGA_BN_B, NOMINAL["omega_RN_B"])),
+              "omega_RN_B": tuple(NOMINAL["omega_RN_B"]), "domega_RN_B": (0.0, 0.0, 0.0)}
+    capfd.readouterr()
+    sim.write(bad)
+    sim.step()
+    assert sim.output("extension") == no_sun and module.attGuidanceOutMsg.header.timeWritten == 0
+    sim.write((1.0, 0.0, 0.0))
+    sim.step()
+    telemetry = (module.sunAngleErr, list(module.sunMnvrVec))
+    assert telemetry[0] == math.pi / 2
+    for step in range(2, 5):
+        sim.write(bad)
+        sim.step()
+        assert sim.output("extension") == no_sun
+        assert module.attGuidanceOutMsg.header.timeWritten == step * STEP
+        assert (module.sunAngleErr, list(module.sunMnvrVec)) == telemetry
+        if math.isnan(bad[0]):
+            assert sim.output("basilisk") == no_sun
+    sim.write((1.0, 0.0, 0.0))
+    sim.step()
+    assert sim.output("extension")["sigma_BR"] != (0.0, 0.0, 0.0)
+    log = capfd.readouterr().out
+    warnings = [line for line in log.splitlines() if "BSK_WARNING" in line and "sunSafePoint_extension" in line]
+    assert len(warnings) == 2, log
+    for line in warnings:
+        assert "SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR" in line and "publishing the no-sun guidance" in line, line
+        assert "sunDirectionInMsg" in line, line
+    assert log.count("succeeds again (after SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR)") == 2, log
+
+
+def test_an_axis_edited_to_an_invalid_value_warns_that_a_reset_is_needed(capfd):
+    """sHatBdyCmd edited in place mid-run to an axis the library cannot use: the update is
+    refused, the output held, and the one warning says to Reset after fixing sHatBdyCmd.
+    Verifies: SSP-BSK-7"""
+    sim = Simulation(NOMINAL, kinds=("extension",))
+    module = sim.modules["extension"]
+    sim.start()
+    sim.write((1.0, 0.0, 0.0))
+    sim.step()
+    capfd.readouterr()
+    module.sHatBdyCmd = [0.0, 0.0, 0.01]
+    for _ in range(3):
+        sim.step()
+    warnings = [line for line in capfd.readouterr().out.splitlines() if "BSK_WARNING" in line]
+    assert len(warnings) == 1, warnings
+    assert "SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS" in warnings[0] and "Reset after fixing sHatBdyCmd" in warnings[0]
+    assert module.attGuidanceOutMsg.header.timeWritten == 0
 
 
 @pytest.mark.parametrize("case, parameters, s", [
