@@ -1,0 +1,727 @@
+/* The cross test: one C program, built for the x86-64 host and for each target of run.sh.
+ *
+ * 1. The memo checks 1-7 (c_tests/check*.c) through both update entry points, with the
+ *    memo's 1e-12 absolute tolerance per component, without libm: the expected values are
+ *    the memo's closed forms (tan(pi/8) = sqrt(2) - 1, by Newton's iteration here).
+ * 2. A deterministic set of CASES cases, drawn with an integer PRNG (xorshift64): random
+ *    configs (edited in place after reset in some cases), sun headings and body rates from
+ *    subnormal to near overflow, NaN, infinite and subnormal bit patterns, NULL pointers,
+ *    both entry points, one to three updates per case. For each case it prints the case
+ *    number and a 64-bit FNV-1a hash of every status and every output and config value
+ *    (bit patterns as uint64 values, so byte order does not matter), and checks on the spot
+ *    that a refused update left the output and the config untouched. run.sh compares the
+ *    target's lines with the host's: every bit must be the same.
+ * 3. A summary: the status and branch counts (each must be non-zero, so the set keeps
+ *    covering every status and branch) and a hash of all case hashes.
+ *
+ * No libm, no libc maths: only integer operations and the four IEEE basic operations,
+ * which are correctly rounded on every target (build with -ffp-contract=off).
+ * Verifies: SSP-ABI-5 on each target of run.sh */
+#include <stddef.h>
+#include <stdint.h>
+
+#include "platform.h"
+#include "sunsafepoint.h"
+
+#define CASES 50000L
+
+/* Every C runtime has these (on bare metal, the library archive's compiler builtins); no C
+ * library header is needed, as a LEON3 image has none. */
+void *memcpy(void *restrict dst, const void *restrict src, size_t n);
+void *memset(void *dst, int c, size_t n);
+
+/* ---- Output, buffered, with its own number formatting ---------------------------- */
+
+static char out_buffer[2048];
+static size_t out_length;
+
+static void out_flush(void) {
+    if (out_length > 0) {
+        out_buffer[out_length] = '\0';
+        platform_write(out_buffer);
+        out_length = 0;
+    }
+}
+
+static void out_char(char c) {
+    if (out_length + 1 >= sizeof out_buffer) out_flush();
+    out_buffer[out_length++] = c;
+}
+
+static void out_str(const char *s) {
+    while (*s) out_char(*s++);
+}
+
+static void out_hex(uint64_t value) {
+    int shift;
+    for (shift = 60; shift >= 0; shift -= 4) out_char("0123456789abcdef"[(unsigned)(value >> shift) & 15u]);
+}
+
+static void out_dec(uint32_t value) {
+    char digits[10];
+    int n = 0;
+    do {
+        digits[n++] = (char)('0' + value % 10u);
+        value /= 10u;
+    } while (value != 0u);
+    while (n > 0) out_char(digits[--n]);
+}
+
+/* ---- Bits, hashing ------------------------------------------------------------------ */
+
+static uint64_t bits_of(double x) {
+    uint64_t b;
+    memcpy(&b, &x, sizeof b);
+    return b;
+}
+
+static double from_bits(uint64_t b) {
+    double x;
+    memcpy(&x, &b, sizeof x);
+    return x;
+}
+
+static int is_finite(double x) { return (bits_of(x) & 0x7ff0000000000000ULL) != 0x7ff0000000000000ULL; }
+
+/* |a - b| <= tolerance, by comparison (false for NaN). */
+static int within(double a, double b, double tolerance) {
+    double d = a - b;
+    return d <= tolerance && -d <= tolerance;
+}
+
+#define FNV_OFFSET 0xcbf29ce484222325ULL
+#define FNV_PRIME 0x100000001b3ULL
+
+/* FNV-1a over the 8 bytes of a value, least significant first: the same on any byte order. */
+static uint64_t hash_u64(uint64_t h, uint64_t value) {
+    int i;
+    for (i = 0; i < 8; i++) {
+        h ^= (value >> (8 * i)) & 0xffu;
+        h *= FNV_PRIME;
+    }
+    return h;
+}
+
+static uint64_t hash_vec(uint64_t h, const double v[3]) {
+    int i;
+    for (i = 0; i < 3; i++) h = hash_u64(h, bits_of(v[i]));
+    return h;
+}
+
+/* The config field by field (not its bytes: the padding after resetState is no value). */
+static uint64_t hash_config(uint64_t h, const SunSafePointConfig *c) {
+    h = hash_vec(h, c->sHatBdyCmd);
+    h = hash_u64(h, bits_of(c->minUnitMag));
+    h = hash_u64(h, bits_of(c->smallAngle));
+    h = hash_vec(h, c->omega_RN_B);
+    h = hash_u64(h, bits_of(c->sunAxisSpinRate));
+    h = hash_vec(h, c->eHat180_B);
+    h = hash_u64(h, bits_of(c->sunAngleErr));
+    h = hash_vec(h, c->sunMnvrVec);
+    return hash_u64(h, c->resetState);
+}
+
+static uint64_t hash_output(uint64_t h, const AttGuidMsgPayload *o) {
+    h = hash_vec(h, o->sigma_BR);
+    h = hash_vec(h, o->omega_BR_B);
+    h = hash_vec(h, o->omega_RN_B);
+    return hash_vec(h, o->domega_RN_B);
+}
+
+static int same_vec(const double a[3], const double b[3]) {
+    return bits_of(a[0]) == bits_of(b[0]) && bits_of(a[1]) == bits_of(b[1]) && bits_of(a[2]) == bits_of(b[2]);
+}
+
+static int same_config(const SunSafePointConfig *a, const SunSafePointConfig *b) {
+    return same_vec(a->sHatBdyCmd, b->sHatBdyCmd) && bits_of(a->minUnitMag) == bits_of(b->minUnitMag) &&
+           bits_of(a->smallAngle) == bits_of(b->smallAngle) && same_vec(a->omega_RN_B, b->omega_RN_B) &&
+           bits_of(a->sunAxisSpinRate) == bits_of(b->sunAxisSpinRate) && same_vec(a->eHat180_B, b->eHat180_B) &&
+           bits_of(a->sunAngleErr) == bits_of(b->sunAngleErr) && same_vec(a->sunMnvrVec, b->sunMnvrVec) &&
+           a->resetState == b->resetState;
+}
+
+static int same_output(const AttGuidMsgPayload *a, const AttGuidMsgPayload *b) {
+    return same_vec(a->sigma_BR, b->sigma_BR) && same_vec(a->omega_BR_B, b->omega_BR_B) &&
+           same_vec(a->omega_RN_B, b->omega_RN_B) && same_vec(a->domega_RN_B, b->domega_RN_B);
+}
+
+/* ---- The memo checks 1-7 ------------------------------------------------------------ */
+
+static int failures;
+
+static int same_string(const char *a, const char *b) {
+    while (*a && *a == *b) {
+        a++;
+        b++;
+    }
+    return *a == *b;
+}
+
+static void fail(const char *what) {
+    out_str("FAIL ");
+    out_str(what);
+    out_char('\n');
+    failures++;
+}
+
+struct memo_case {
+    const char *name;
+    double sHatBdyCmd[3], s[3], omega_RN_B[3], sunAxisSpinRate;
+    double sigma[3], omega_RN[3]; /* expected; omega_BR_B = omega_BN_B - omega_RN_B */
+};
+
+static int memo_vector(const double got[3], const double want[3]) {
+    return within(got[0], want[0], 1e-12) && within(got[1], want[1], 1e-12) && within(got[2], want[2], 1e-12);
+}
+
+static void memo_checks(void) {
+    static const double omega_BN_B[3] = {0.01, 0.50, -0.20}; /* memo section 5 */
+    static const double zero[3] = {0.0, 0.0, 0.0};
+    double root2 = 1.5, t;
+    int i, wiring;
+    for (i = 0; i < 8; i++) root2 = 0.5 * (root2 + 2.0 / root2); /* Newton: sqrt(2) */
+    t = root2 - 1.0;                                             /* tan(pi/8) */
+    {
+        const struct memo_case cases[7] = {
+            {"1 nominal", {0, 0, 1}, {1, 0, 0}, {0, 0, 0.1}, 0.0, {0, -t, 0}, {0, 0, 0}},
+            {"2 no sun", {0, 0, 1}, {0.01, 0, 0}, {0, 0, 0.1}, 0.0, {0, 0, 0}, {0, 0, 0.1}},
+            {"3 aligned", {0, 0, 1}, {0, 0, 2}, {0, 0, 0.1}, 0.0, {0, 0, 0}, {0, 0, 0}},
+            {"4 opposed", {0, 0, 1}, {0, 0, -1}, {0, 0, 0.1}, 0.0, {0, 1, 0}, {0, 0, 0}},
+            {"5 opposed, b1", {1, 0, 0}, {-1, 0, 0}, {0, 0, 0.1}, 0.0, {0, 0, 1}, {0, 0, 0}},
+            {"6 no sun, no search", {0, 0, 1}, {0, 0, 0}, {0, 0, 0}, 0.0, {0, 0, 0}, {0, 0, 0}},
+            {"7 spin", {0, 0, 1}, {3, 0, 0}, {0, 0, 0.1}, 0.1, {0, -t, 0}, {0.1, 0, 0}},
+        };
+        for (i = 0; i < 7; i++) {
+            for (wiring = 0; wiring < 2; wiring++) {
+                const struct memo_case *m = &cases[i];
+                SunSafePointConfig config;
+                NavAttMsgPayload sun, nav;
+                IMUSensorBodyMsgPayload imu;
+                AttGuidMsgPayload got;
+                double omega_BR[3];
+                int32_t reset, status;
+                int k, ok;
+                memset(&config, 0, sizeof config);
+                memset(&sun, 0, sizeof sun);
+                memset(&nav, 0, sizeof nav);
+                memset(&imu, 0, sizeof imu);
+                memset(&got, 0, sizeof got);
+                for (k = 0; k < 3; k++) {
+                    config.sHatBdyCmd[k] = m->sHatBdyCmd[k];
+                    config.omega_RN_B[k] = m->omega_RN_B[k];
+                    sun.vehSunPntBdy[k] = m->s[k];
+                    imu.AngVelBody[k] = omega_BN_B[k];
+                    nav.omega_BN_B[k] = omega_BN_B[k];
+                    omega_BR[k] = omega_BN_B[k] - m->omega_RN[k]; /* eqs. (5), (7) */
+                }
+                config.minUnitMag = 0.1;
+                config.smallAngle = 0.01 * 3.14159265358979323846 / 180.0;
+                config.sunAxisSpinRate = m->sunAxisSpinRate;
+                reset = SunSafePoint_reset(&config, 0);
+                status = wiring == 0 ? SunSafePoint_update(&config, 0, &sun, &imu, &got)
+                                     : SunSafePoint_updateNav(&config, 0, &sun, &nav, &got);
+                ok = reset == SUNSAFEPOINT_STATUS_OK && status == SUNSAFEPOINT_STATUS_OK &&
+                     memo_vector(got.sigma_BR, m->sigma) && memo_vector(got.omega_BR_B, omega_BR) &&
+                     memo_vector(got.omega_RN_B, m->omega_RN) && memo_vector(got.domega_RN_B, zero);
+                out_str("memo check ");
+                out_str(m->name);
+                out_str(wiring == 0 ? " (imu): " : " (nav): ");
+                out_str(ok ? "PASSED\n" : "FAILED\n");
+                if (!ok) failures++;
+            }
+        }
+    }
+    if (SunSafePoint_version() != SUNSAFEPOINT_VERSION) fail("SunSafePoint_version() != SUNSAFEPOINT_VERSION");
+    if (!same_string(SunSafePoint_statusName(SUNSAFEPOINT_STATUS_NOT_RESET), "SUNSAFEPOINT_STATUS_NOT_RESET"))
+        fail("SunSafePoint_statusName(SUNSAFEPOINT_STATUS_NOT_RESET)");
+}
+
+/* ---- The PRNG and what it draws (each draw in a statement of its own) --------------- */
+
+static uint64_t rng_state = 0x5d5b1f0a2c8e4b67ULL;
+
+static uint64_t next64(void) {
+    uint64_t x = rng_state;
+    x ^= x << 13;
+    x ^= x >> 7;
+    x ^= x << 17;
+    rng_state = x;
+    return x;
+}
+
+/* Uniform in [0, n). */
+static uint32_t below(uint32_t n) {
+    uint64_t r = next64();
+    return (uint32_t)(r >> 32) % n;
+}
+
+/* Uniform in [0, 1), 53 random bits. */
+static double unit(void) {
+    uint64_t r = next64();
+    return (double)(r >> 11) * (1.0 / 9007199254740992.0);
+}
+
+static double signed_unit(void) {
+    double u = unit();
+    return 2.0 * u - 1.0;
+}
+
+static double with_random_sign(double x) {
+    uint32_t sign = below(2);
+    return sign ? -x : x;
+}
+
+/* A random magnitude in binade k (2^k <= x < 2^(k+1) for normal k >= -1022; a random
+ * subnormal of that scale below), positive. */
+static double in_binade(int k) {
+    uint64_t mantissa = next64() >> 12;
+    if (k >= -1022) return from_bits(((uint64_t)(k + 1023) << 52) | mantissa);
+    return from_bits((mantissa | (1ULL << 52)) >> (-1022 - k));
+}
+
+/* A magnitude from any binade in [lo, hi], random sign. */
+static double any_scale(int lo, int hi) {
+    int k = lo + (int)below((uint32_t)(hi - lo + 1));
+    double x = in_binade(k);
+    return with_random_sign(x);
+}
+
+/* 2^k exactly, k in [-1074, 1023]. */
+static double pow2(int k) {
+    if (k >= -1022) return from_bits((uint64_t)(k + 1023) << 52);
+    return from_bits(1ULL << (k + 1074));
+}
+
+static const uint64_t SPECIAL[] = {
+    0x0000000000000000ULL, /* +0 */
+    0x8000000000000000ULL, /* -0 */
+    0x0000000000000001ULL, /* smallest subnormal */
+    0x800fffffffffffffULL, /* -largest subnormal */
+    0x0010000000000000ULL, /* smallest normal */
+    0x7fefffffffffffffULL, /* largest finite */
+    0xffefffffffffffffULL, /* -largest finite */
+    0x3ff0000000000000ULL, /* 1 */
+    0x7ff0000000000000ULL, /* +inf */
+    0xfff0000000000000ULL, /* -inf */
+    0x7ff8000000000000ULL, /* quiet NaN */
+    0xfff8000000000000ULL, /* -quiet NaN */
+    0x7ff0000000000001ULL, /* signalling NaN */
+    0x7ff4000000000000ULL, /* signalling NaN */
+    0xfff00000deadbeefULL, /* -signalling NaN with payload */
+    0x7ffc00000000cafeULL, /* quiet NaN with payload */
+};
+#define SPECIAL_FINITE 8 /* the first 8 are finite */
+#define SPECIAL_COUNT (sizeof SPECIAL / sizeof SPECIAL[0])
+
+static double special(void) { return from_bits(SPECIAL[below(SPECIAL_COUNT)]); }
+static double special_finite(void) { return from_bits(SPECIAL[below(SPECIAL_FINITE)]); }
+static double special_nonfinite(void) { return from_bits(SPECIAL[SPECIAL_FINITE + below(SPECIAL_COUNT - SPECIAL_FINITE)]); }
+
+static void random_direction(double v[3]) {
+    int i;
+    for (i = 0; i < 3; i++) v[i] = signed_unit();
+}
+
+static void scale_vec(double v[3], double factor) {
+    int i;
+    for (i = 0; i < 3; i++) v[i] *= factor;
+}
+
+/* A vector of any kind: moderate, any scale, subnormal, special values, raw bit patterns. */
+static void random_vector(double v[3], double moderate) {
+    uint32_t kind = below(100);
+    int i;
+    random_direction(v);
+    if (kind < 55) {
+        scale_vec(v, moderate);
+    } else if (kind < 62) {
+        v[0] = v[1] = v[2] = 0.0;
+    } else if (kind < 72) {
+        for (i = 0; i < 3; i++) v[i] = any_scale(-1074, 1023);
+    } else if (kind < 77) {
+        for (i = 0; i < 3; i++) v[i] = any_scale(-1074, -1023); /* subnormal */
+    } else if (kind < 84) {
+        double huge = from_bits(0x7fefffffffffffffULL) * (0.5 + 0.5 * unit());
+        for (i = 0; i < 3; i++) v[i] = with_random_sign(huge);
+    } else if (kind < 88) {
+        for (i = 0; i < 3; i++) v[i] = special_finite();
+    } else if (kind < 96) {
+        scale_vec(v, moderate);
+        v[below(3)] = special_nonfinite();
+    } else {
+        for (i = 0; i < 3; i++) v[i] = from_bits(next64());
+    }
+}
+
+/* A threshold: mostly ordinary, sometimes negative, huge, subnormal or not finite. */
+static double random_threshold(double ordinary) {
+    uint32_t kind = below(100);
+    double u = unit();
+    if (kind < 30) return 0.0;
+    if (kind < 70) return u * ordinary;
+    if (kind < 78) return in_binade((int)below(2098) - 1074);
+    if (kind < 80) return -u * ordinary - 1e-300;
+    if (kind < 86) return u * 4.0;
+    if (kind < 89) return special();
+    return ordinary;
+}
+
+static double random_rate(void) {
+    uint32_t kind = below(100);
+    if (kind < 40) return 0.0;
+    if (kind < 82) return signed_unit() * 0.2;
+    if (kind < 92) return any_scale(-1074, 1023);
+    if (kind < 98) return with_random_sign(from_bits(0x7fefffffffffffffULL) * (0.5 + 0.5 * unit()));
+    return special();
+}
+
+/* ---- The cases ------------------------------------------------------------------------ */
+
+enum { BRANCH_NORMAL, BRANCH_NO_SUN, BRANCH_ALIGNED, BRANCH_OPPOSED, BRANCH_SPIN, BRANCHES };
+static const char *const BRANCH_NAMES[BRANCHES] = {"normal", "no-sun", "aligned", "opposed", "spin"};
+
+static uint32_t reset_counts[8], update_counts[8], branch_counts[BRANCHES], edited_ok, edited_refused;
+static int tracing;
+
+static void trace_value(const char *name, double x) {
+    if (!tracing) return;
+    out_str("    ");
+    out_str(name);
+    out_str(" = 0x");
+    out_hex(bits_of(x));
+    out_str("  ");
+    out_flush();
+    platform_write_decimal(x);
+    out_char('\n');
+}
+
+static void trace_vec(const char *name, const double v[3]) {
+    static const char *const suffix[3] = {"[0]", "[1]", "[2]"};
+    char label[64];
+    size_t n = 0;
+    int i;
+    while (name[n]) n++;
+    if (!tracing || n + 4 > sizeof label) return;
+    for (i = 0; i < 3; i++) {
+        memcpy(label, name, n);
+        memcpy(label + n, suffix[i], 4);
+        trace_value(label, v[i]);
+    }
+}
+
+static void trace_config(const char *what, const SunSafePointConfig *c) {
+    if (!tracing) return;
+    out_str("  config ");
+    out_str(what);
+    out_str(":\n");
+    trace_vec("sHatBdyCmd", c->sHatBdyCmd);
+    trace_value("minUnitMag", c->minUnitMag);
+    trace_value("smallAngle", c->smallAngle);
+    trace_vec("omega_RN_B", c->omega_RN_B);
+    trace_value("sunAxisSpinRate", c->sunAxisSpinRate);
+    trace_vec("eHat180_B", c->eHat180_B);
+    trace_value("sunAngleErr", c->sunAngleErr);
+    trace_vec("sunMnvrVec", c->sunMnvrVec);
+    out_str("    resetState = 0x");
+    out_hex(c->resetState);
+    out_char('\n');
+}
+
+static void trace_status(const char *what, int32_t status) {
+    if (!tracing) return;
+    out_str("  ");
+    out_str(what);
+    out_str(" -> ");
+    out_str(SunSafePoint_statusName(status));
+    out_char('\n');
+}
+
+static void random_config(SunSafePointConfig *c) {
+    uint32_t kind = below(100);
+    int i;
+    random_direction(c->sHatBdyCmd);
+    if (kind < 40) {
+        scale_vec(c->sHatBdyCmd, pow2((int)below(9) - 4));
+    } else if (kind < 52) { /* a body axis, either sign */
+        c->sHatBdyCmd[0] = c->sHatBdyCmd[1] = c->sHatBdyCmd[2] = 0.0;
+        c->sHatBdyCmd[below(3)] = with_random_sign(pow2((int)below(5) - 2));
+    } else if (kind < 64) { /* near b1: eq. (9)'s side of the 0.1 test, or eq. (8)'s */
+        c->sHatBdyCmd[0] = with_random_sign(1.0);
+        c->sHatBdyCmd[1] *= 0.15;
+        c->sHatBdyCmd[2] *= 0.15;
+    } else if (kind < 72) {
+        scale_vec(c->sHatBdyCmd, any_scale(-1074, 1023));
+    } else if (kind < 78) { /* norms about 0.1 */
+        scale_vec(c->sHatBdyCmd, 0.04 + 0.08 * unit());
+    } else if (kind < 81) {
+        c->sHatBdyCmd[below(3)] = special();
+    } else if (kind < 85) {
+        for (i = 0; i < 3; i++) c->sHatBdyCmd[i] = from_bits(next64());
+    } /* else a random direction as drawn */
+    c->minUnitMag = random_threshold(0.5);
+    c->smallAngle = random_threshold(0.2);
+    for (i = 0; i < 3; i++) c->omega_RN_B[i] = random_rate();
+    c->sunAxisSpinRate = random_rate();
+    /* The state and telemetry fields hold leftovers, which reset and update overwrite or
+     * keep; sunAngleErr starts negative, so that an update that sets it shows. */
+    for (i = 0; i < 3; i++) c->eHat180_B[i] = from_bits(next64());
+    for (i = 0; i < 3; i++) c->sunMnvrVec[i] = signed_unit();
+    c->sunAngleErr = -1.0 - unit();
+    c->resetState = (uint32_t)next64();
+}
+
+/* An in-place edit after reset: thresholds, rates, axes, state. */
+static void edit_config(SunSafePointConfig *c) {
+    uint32_t what = below(11);
+    uint32_t i = below(3);
+    switch (what) {
+    case 0: c->minUnitMag = random_threshold(0.5); break;
+    case 1: c->smallAngle = random_threshold(0.2); break;
+    case 2: c->omega_RN_B[i] = random_rate(); break;
+    case 3: c->sunAxisSpinRate = random_rate(); break;
+    case 4: c->sHatBdyCmd[i] = from_bits(bits_of(c->sHatBdyCmd[i]) ^ (1ULL << below(64))); break;
+    case 5: c->sHatBdyCmd[i] = -c->sHatBdyCmd[i]; break;
+    case 6: c->eHat180_B[i] = from_bits(bits_of(c->eHat180_B[i]) ^ (1ULL << below(64))); break;
+    case 7: c->sHatBdyCmd[i] = special(); break;
+    case 8: c->resetState ^= 1u << below(32); break;
+    case 9: c->sunAngleErr = special(); break;
+    default: c->minUnitMag = random_threshold(0.5); c->smallAngle = random_threshold(0.2); break;
+    }
+}
+
+/* A sun heading; those near the commanded axis only where it is finite (after a successful
+ * reset, a unit vector unless edited since), so that no NaN is ever computed here (NaN
+ * arithmetic may give different bit patterns on different processors). */
+static void random_sun(double s[3], const SunSafePointConfig *c, int reset_ok) {
+    int axis_usable = reset_ok && is_finite(c->sHatBdyCmd[0]) && is_finite(c->sHatBdyCmd[1]) && is_finite(c->sHatBdyCmd[2]);
+    uint32_t kind = axis_usable ? below(100) : below(40);
+    double m = pow2((int)below(17) - 8);
+    int i;
+    random_direction(s);
+    if (kind < 22) { /* ordinary */
+        scale_vec(s, m);
+    } else if (kind < 30) { /* any size: scaled, subnormal, near overflow, raw bits */
+        random_vector(s, m);
+    } else if (kind < 34) {
+        scale_vec(s, any_scale(-1074, 1023));
+    } else if (kind < 40) { /* shorter than an ordinary minUnitMag */
+        scale_vec(s, 0.5 * unit() * (is_finite(c->minUnitMag) ? c->minUnitMag : 0.1));
+    } else if (kind < 58) { /* near +sHatBdyCmd or near -sHatBdyCmd */
+        double along = kind < 49 ? m : -m, across = m * pow2(-(int)below(60)) * unit();
+        for (i = 0; i < 3; i++) s[i] = c->sHatBdyCmd[i] * along + s[i] * across;
+    } else if (kind < 66) { /* exactly along +sHatBdyCmd or -sHatBdyCmd, any scale */
+        double along = kind < 62 ? pow2((int)below(2098) - 1074) : -pow2((int)below(2098) - 1074);
+        for (i = 0; i < 3; i++) s[i] = c->sHatBdyCmd[i] * along;
+    } else if (kind < 72) { /* the axis perturbed by a few ulps, either sign */
+        double sign = kind < 69 ? 1.0 : -1.0;
+        for (i = 0; i < 3; i++) s[i] = from_bits(bits_of(sign * c->sHatBdyCmd[i]) + below(5)) * m;
+    } else if (kind < 80) {
+        for (i = 0; i < 3; i++) s[i] = any_scale(-1074, 1023);
+    } else if (kind < 85) {
+        s[below(3)] = special_nonfinite();
+    } else {
+        scale_vec(s, m);
+    }
+}
+
+/* Counts the branch an accepted update took, from what it wrote. */
+static void count_branch(const SunSafePointConfig *before, const SunSafePointConfig *after,
+                         const AttGuidMsgPayload *out) {
+    static const double zero[3] = {0.0, 0.0, 0.0};
+    int sigma_zero = out->sigma_BR[0] == 0.0 && out->sigma_BR[1] == 0.0 && out->sigma_BR[2] == 0.0;
+    int sun_used = before->sunAngleErr < 0.0 && after->sunAngleErr >= 0.0;
+    if (!sun_used && bits_of(after->sunAngleErr) == bits_of(before->sunAngleErr) && sigma_zero &&
+        same_vec(out->omega_RN_B, before->omega_RN_B)) {
+        branch_counts[BRANCH_NO_SUN]++;
+    }
+    if (!sun_used) return;
+    if (sigma_zero) {
+        branch_counts[BRANCH_ALIGNED]++;
+    } else {
+        double minus[3];
+        int i;
+        for (i = 0; i < 3; i++) minus[i] = -before->eHat180_B[i];
+        if (same_vec(after->sunMnvrVec, before->eHat180_B) || same_vec(after->sunMnvrVec, minus)) {
+            branch_counts[BRANCH_OPPOSED]++;
+        } else {
+            branch_counts[BRANCH_NORMAL]++;
+        }
+    }
+    if (!same_vec(out->omega_RN_B, zero)) branch_counts[BRANCH_SPIN]++;
+}
+
+static uint64_t run_case(long index) {
+    SunSafePointConfig config;
+    NavAttMsgPayload sun, rate_nav;
+    IMUSensorBodyMsgPayload rate_imu;
+    AttGuidMsgPayload out;
+    uint64_t h = FNV_OFFSET;
+    int32_t status;
+    int reset_ok, edited = 0, updates, u, i;
+
+    memset(&config, 0, sizeof config);
+    random_config(&config);
+    trace_config("before reset", &config);
+    if (below(100) < 3) {
+        status = SunSafePoint_reset(NULL, 0);
+        if (status != SUNSAFEPOINT_STATUS_NULL_POINTER) fail("reset(NULL)");
+        reset_counts[SUNSAFEPOINT_STATUS_NULL_POINTER]++;
+    }
+    if (below(100) < 4) {
+        status = SUNSAFEPOINT_STATUS_NOT_RESET; /* never reset: updates must refuse */
+        if (config.resetState == SUNSAFEPOINT_RESET_DONE) config.resetState = 0;
+        trace_status("no reset", status);
+    } else {
+        status = SunSafePoint_reset(&config, (uint64_t)index);
+        reset_counts[status >= 0 && status < 8 ? status : 0]++;
+        trace_status("reset", status);
+    }
+    reset_ok = status == SUNSAFEPOINT_STATUS_OK;
+    h = hash_u64(h, (uint64_t)(uint32_t)status);
+    h = hash_config(h, &config);
+    trace_config("after reset", &config);
+    if (reset_ok && below(100) < 25) {
+        edit_config(&config);
+        edited = 1;
+        trace_config("edited in place", &config);
+    }
+
+    updates = 1 + (int)below(3);
+    for (u = 0; u < updates; u++) {
+        SunSafePointConfig before = config;
+        AttGuidMsgPayload out_before;
+        uint32_t nav = below(2), null_arg = below(100) < 3 ? 1 + below(4) : 0;
+        double omega[3];
+        random_sun(sun.vehSunPntBdy, &config, reset_ok);
+        random_vector(omega, 0.5);
+        /* The fields the update does not read hold random bits. */
+        sun.timeTag = from_bits(next64());
+        for (i = 0; i < 3; i++) sun.sigma_BN[i] = from_bits(next64());
+        for (i = 0; i < 3; i++) sun.omega_BN_B[i] = from_bits(next64());
+        memset(&rate_nav, 0, sizeof rate_nav);
+        memset(&rate_imu, 0, sizeof rate_imu);
+        for (i = 0; i < 3; i++) {
+            rate_imu.AngVelBody[i] = omega[i];
+            rate_nav.omega_BN_B[i] = omega[i];
+            rate_imu.DVFrameBody[i] = from_bits(next64());
+            rate_nav.vehSunPntBdy[i] = from_bits(next64());
+        }
+        for (i = 0; i < 3; i++) {
+            out.sigma_BR[i] = from_bits(next64());
+            out.omega_BR_B[i] = from_bits(next64());
+            out.omega_RN_B[i] = from_bits(next64());
+            out.domega_RN_B[i] = from_bits(next64());
+        }
+        out_before = out;
+        if (tracing) {
+            out_str(nav ? "  update through SunSafePoint_updateNav" : "  update through SunSafePoint_update");
+            if (null_arg) {
+                out_str(", NULL argument ");
+                out_dec(null_arg);
+            }
+            out_str(":\n");
+            trace_vec("vehSunPntBdy", sun.vehSunPntBdy);
+            trace_vec(nav ? "omega_BN_B" : "AngVelBody", omega);
+        }
+        if (nav) {
+            status = SunSafePoint_updateNav(null_arg == 1 ? NULL : &config, 0, null_arg == 2 ? NULL : &sun,
+                                            null_arg == 3 ? NULL : &rate_nav, null_arg == 4 ? NULL : &out);
+        } else {
+            status = SunSafePoint_update(null_arg == 1 ? NULL : &config, 0, null_arg == 2 ? NULL : &sun,
+                                         null_arg == 3 ? NULL : &rate_imu, null_arg == 4 ? NULL : &out);
+        }
+        trace_status("update", status);
+        if (status >= 0 && status < 8) update_counts[status]++;
+        if (status == SUNSAFEPOINT_STATUS_OK) {
+            for (i = 0; i < 3; i++) {
+                if (!is_finite(out.sigma_BR[i]) || !is_finite(out.omega_BR_B[i]) || !is_finite(out.omega_RN_B[i]) ||
+                    !is_finite(out.domega_RN_B[i]))
+                    fail("an accepted update wrote a value that is not finite");
+            }
+            count_branch(&before, &config, &out);
+            if (edited) edited_ok++;
+        } else {
+            if (!same_output(&out, &out_before)) fail("a refused update wrote the output");
+            if (!same_config(&config, &before)) fail("a refused update wrote the config");
+            if (edited) edited_refused++;
+        }
+        if (tracing) {
+            trace_vec("sigma_BR", out.sigma_BR);
+            trace_vec("omega_BR_B", out.omega_BR_B);
+            trace_vec("omega_RN_B", out.omega_RN_B);
+            trace_vec("domega_RN_B", out.domega_RN_B);
+            trace_config("after update", &config);
+        }
+        h = hash_u64(h, nav);
+        h = hash_u64(h, (uint64_t)(uint32_t)status);
+        h = hash_output(h, &out);
+        h = hash_config(h, &config);
+    }
+    return h;
+}
+
+int cross_test_main(long verbose_case) {
+    uint64_t all = FNV_OFFSET;
+    long index;
+    int i;
+
+    memo_checks();
+
+    for (index = 0; index < CASES; index++) {
+        uint64_t h;
+        tracing = index == verbose_case;
+        if (tracing) {
+            out_str("case ");
+            out_dec((uint32_t)index);
+            out_str(" (values as bit patterns, and in decimal where the program has a C library):\n");
+        }
+        h = run_case(index);
+        tracing = 0;
+        all = hash_u64(all, h);
+        out_dec((uint32_t)index);
+        out_char(' ');
+        out_hex(h);
+        out_char('\n');
+    }
+
+    /* The set must keep covering every status and branch: none of these may be zero. */
+    for (i = 0; i < 8; i++) {
+        if (update_counts[i] == 0) fail("a status no update returned");
+    }
+    if (reset_counts[SUNSAFEPOINT_STATUS_OK] == 0 || reset_counts[SUNSAFEPOINT_STATUS_NULL_POINTER] == 0 ||
+        reset_counts[SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS] == 0 ||
+        reset_counts[SUNSAFEPOINT_STATUS_INVALID_PARAMETER] == 0)
+        fail("a status no reset returned");
+    for (i = 0; i < BRANCHES; i++) {
+        if (branch_counts[i] == 0) fail("a branch no case took");
+    }
+    if (edited_ok == 0 || edited_refused == 0) fail("no edited config accepted, or none refused");
+
+    out_str("summary: update statuses");
+    for (i = 0; i < 8; i++) {
+        out_char(' ');
+        out_dec(update_counts[i]);
+    }
+    out_str("; reset statuses");
+    for (i = 0; i < 5; i++) {
+        out_char(' ');
+        out_dec(reset_counts[i]);
+    }
+    out_str("; branches");
+    for (i = 0; i < BRANCHES; i++) {
+        out_char(' ');
+        out_str(BRANCH_NAMES[i]);
+        out_char('=');
+        out_dec(branch_counts[i]);
+    }
+    out_str("; edited accepted ");
+    out_dec(edited_ok);
+    out_str(" refused ");
+    out_dec(edited_refused);
+    out_str("; all 0x");
+    out_hex(all);
+    out_char('\n');
+    out_str(failures == 0 ? "END PASSED\n" : "END FAILED\n");
+    out_flush();
+    return failures;
+}

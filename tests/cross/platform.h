@@ -1,0 +1,18 @@
+/* What the cross test (check.c) needs from the machine it runs on: a way to write text.
+ * hosted.c (Linux: the x86-64 host, PowerPC, RISC-V), cortex_m.c (semihosting) and leon3.c
+ * (APBUART) provide it, and call cross_test_main. */
+#ifndef CROSS_PLATFORM_H
+#define CROSS_PLATFORM_H
+
+/* Writes a NUL-terminated string (check.c buffers its output and flushes it in pieces). */
+void platform_write(const char *text);
+
+/* Writes x in decimal (%.17g) where a C library is at hand; nothing on bare metal. Used only
+ * by the verbose dump of one case, which run.sh asks of the host program. */
+void platform_write_decimal(double x);
+
+/* Runs the memo checks and the cases; returns the number of failures. With verbose_case >=
+ * 0, it also dumps that case's inputs and outputs. */
+int cross_test_main(long verbose_case);
+
+#endif
