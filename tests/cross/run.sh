@@ -1,0 +1,205 @@
+#!/usr/bin/env bash
+# The C library on five other processors, under QEMU, checked against the x86-64 host.
+#
+# Builds libsunsafepoint.a with Debian's Rust toolchain (rustc-web, with the standard
+# library's source for -Zbuild-std=core) for
+#   thumbv7em-none-eabihf                 Cortex-M4F (doubles in software)   qemu-system-arm -M mps2-an386
+#   thumbv7em-none-eabihf, cortex-m7+fp64 Cortex-M7 (double-precision FPU)   qemu-system-arm -M mps2-an500
+#   powerpc-unknown-linux-gnu             32-bit big-endian PowerPC          qemu-ppc (static program)
+#   sparc-unknown-none-elf, leon3         SPARC V8 LEON3 (big-endian)        qemu-system-sparc -M leon3_generic
+#   riscv64gc-unknown-linux-gnu           RISC-V RV64GC                      qemu-riscv64 (static program)
+# links tests/cross/check.c (the memo checks 1-7 and 50,000 hashed cases) for each with
+# -Wl,--gc-sections, runs it, and compares its output line for line with the same program
+# built for x86-64 against the host's `cargo build --release` library: every case's
+# status, output message and config must be bit-identical. Expected values are never
+# stored: they come from the host run. A link that fails with an undefined reference to
+# `sunsafepoint_panic_is_reachable` means a panic path is reachable from an exported
+# function (capi/runtime). One result line per target; the exit status is non-zero if any
+# target fails. Installs missing Debian packages (apt-get, --no-install-recommends).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+start=$SECONDS
+out=target/cross/test
+lock_before=$(git hash-object Cargo.lock 2> /dev/null || true)
+status_before=$(git status --porcelain 2> /dev/null || true)
+
+# ---- Packages -----------------------------------------------------------------------------
+packages=(rustc-web cargo-web rust-web-src gcc-arm-none-eabi gcc-powerpc-linux-gnu libc6-dev-powerpc-cross
+    gcc-riscv64-linux-gnu libc6-dev-riscv64-cross gcc-sparc64-linux-gnu qemu-user qemu-system-arm qemu-system-sparc)
+missing=()
+for package in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$package" 2> /dev/null | grep -q "install ok installed" || missing+=("$package")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    echo "installing ${missing[*]}"
+    sudo_if_needed=""
+    if [ "$(id -u)" -ne 0 ]; then sudo_if_needed="sudo"; fi
+    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null
+fi
+
+# ---- Libraries ----------------------------------------------------------------------------
+echo "building the host library (cargo build --release -p sunsafepoint-capi)"
+cargo build --release --locked --quiet -p sunsafepoint-capi
+
+# Debian's cargo and rustc (behind rustup's on PATH), one target directory for every
+# cross build; per-target flags through CARGO_TARGET_<TRIPLE>_RUSTFLAGS in the caller's
+# environment (RUSTFLAGS would override them).
+debian_cargo() {
+    env -u RUSTFLAGS -u CARGO_ENCODED_RUSTFLAGS PATH="/usr/bin:$PATH" RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 \
+        CARGO_TARGET_POWERPC_UNKNOWN_LINUX_GNU_LINKER=powerpc-linux-gnu-gcc \
+        CARGO_TARGET_RISCV64GC_UNKNOWN_LINUX_GNU_LINKER=riscv64-linux-gnu-gcc \
+        /usr/bin/cargo build --release --locked --quiet -p sunsafepoint-capi -Zbuild-std=core \
+        --target-dir target/cross "$@"
+}
+mkdir -p "$out"
+echo "building the cross libraries ($(/usr/bin/rustc --version))"
+# Bare-metal targets have no dynamic linking: rustc drops the cdylib there, with a warning.
+if ! CARGO_TARGET_SPARC_UNKNOWN_NONE_ELF_RUSTFLAGS="-C target-cpu=leon3" debian_cargo \
+    --target thumbv7em-none-eabihf --target powerpc-unknown-linux-gnu \
+    --target sparc-unknown-none-elf --target riscv64gc-unknown-linux-gnu > "$out/cargo.log" 2>&1; then
+    cat "$out/cargo.log"
+    echo "FAIL: the cross builds failed"
+    exit 1
+fi
+for pair in m4f:thumbv7em-none-eabihf ppc:powerpc-unknown-linux-gnu leon3:sparc-unknown-none-elf \
+    riscv64:riscv64gc-unknown-linux-gnu; do
+    mkdir -p "$out/${pair%%:*}"
+    cp "target/cross/${pair#*:}/release/libsunsafepoint.a" "$out/${pair%%:*}/"
+done
+# The Cortex-M7 build has the M4F's triple and output path: its archive is copied at once.
+# (rustc warns that fp64 is not a known feature of the target, and passes it to LLVM.)
+if ! CARGO_TARGET_THUMBV7EM_NONE_EABIHF_RUSTFLAGS="-C target-cpu=cortex-m7 -C target-feature=+fp64" debian_cargo \
+    --target thumbv7em-none-eabihf > "$out/cargo-m7.log" 2>&1; then
+    cat "$out/cargo-m7.log"
+    echo "FAIL: the Cortex-M7 build failed"
+    exit 1
+fi
+mkdir -p "$out/m7"
+cp target/cross/thumbv7em-none-eabihf/release/libsunsafepoint.a "$out/m7/"
+build_done=$SECONDS
+
+# ---- Programs -----------------------------------------------------------------------------
+cflags=(-std=c99 -O2 -Wall -Wextra -Werror -ffp-contract=off -Iinclude -ffunction-sections -fdata-sections)
+bare=(-ffreestanding -nostdlib -fno-unwind-tables -fno-asynchronous-unwind-tables -Wl,--gc-sections
+    -Wl,--no-warn-execstack -Wl,--build-id=none)
+src=(tests/cross/check.c)
+
+mkdir -p "$out/host"
+gcc "${cflags[@]}" "${src[@]}" tests/cross/hosted.c target/release/libsunsafepoint.a -o "$out/host/cross_check"
+
+# link NAME COMPILER FLAGS... : links $out/NAME/cross_check.elf with its map; 1 if it fails.
+link() {
+    local name=$1 compiler=$2
+    shift 2
+    "$compiler" "${cflags[@]}" "$@" "-Wl,-Map=$out/$name/cross_check.map" -o "$out/$name/cross_check.elf" \
+        "$out/$name/libsunsafepoint.a" > "$out/$name/link.txt" 2>&1
+}
+
+# ---- Runs ---------------------------------------------------------------------------------
+"$out/host/cross_check" > "$out/host/out.txt" || {
+    echo "FAIL x86-64 host: the host program failed"
+    grep FAIL "$out/host/out.txt" | head
+    exit 1
+}
+host_cases=$(grep -c '^[0-9]' "$out/host/out.txt")
+
+failed=0
+
+# first_difference TARGET HOST: the number of the first line that differs (or is missing).
+first_difference() {
+    awk 'NR == FNR { t[FNR] = $0; n = FNR; next }
+         !found && (FNR > n || t[FNR] != $0) { print FNR; found = 1; exit }
+         END { if (!found && n > FNR) print FNR + 1 }' "$1" "$2"
+}
+
+# check NAME TRIPLE PROCESSOR EMULATOR STARTED COMMAND... : runs COMMAND (the target's
+# output goes to its standard output, or for semihosting to out.txt), compares, reports.
+check() {
+    local name=$1 triple=$2 processor=$3 emulator=$4 started=$5
+    shift 5
+    local output="$out/$name/out.txt" memo line index
+    rm -f "$output"
+    if [ "$name" = m4f ] || [ "$name" = m7 ]; then
+        timeout 300 "$@" > "$out/$name/run.txt" 2>&1 || true
+        touch "$output"
+    else
+        timeout 300 "$@" > "$output" 2> "$out/$name/run.txt" || true
+    fi
+    memo=$(grep -c '^memo check .*: PASSED$' "$output" || true)
+    if cmp -s "$output" "$out/host/out.txt"; then
+        printf 'PASS %-27s %-15s %-35s memo checks %s/14 passed, %s cases bit-identical to x86-64 [%d s]\n' \
+            "$triple" "$processor" "$emulator" "$memo" "$host_cases" $((SECONDS - started))
+    else
+        failed=1
+        printf 'FAIL %-27s %-15s %-35s memo checks %s/14 passed, output differs from x86-64 [%d s]\n' \
+            "$triple" "$processor" "$emulator" "$memo" $((SECONDS - started))
+        grep -E '^(FAIL|FAULT|memo check .*FAILED)' "$output" | head -5 | sed 's/^/    /' || true
+        line=$(first_difference "$output" "$out/host/out.txt")
+        echo "    first difference, line $line: target \"$(sed -n "${line}p" "$output")\", host \"$(sed -n "${line}p" "$out/host/out.txt")\""
+        index=$(sed -n "${line}p" "$out/host/out.txt" | sed -n 's/^\([0-9][0-9]*\) .*/\1/p')
+        if [ -n "$index" ]; then
+            echo "    case $index on the host (inputs, expected outputs):"
+            "$out/host/cross_check" "$index" | sed -n "/^case $index /,/^$index /p" | sed 's/^/    /' || true
+        fi
+        tail -n 3 "$out/$name/run.txt" | sed 's/^/    emulator: /'
+    fi
+    echo "    $(python3 tests/cross/library_text.py "$out/$name/cross_check.map" "$out/$name/libsunsafepoint.a" 2>&1)"
+}
+
+# link_failed NAME TRIPLE PROCESSOR EMULATOR: the result line of a target whose link failed.
+link_failed() {
+    failed=1
+    printf 'FAIL %-27s %-16s %-38s the test program does not link\n' "$2" "$3" "$4"
+    if grep -q sunsafepoint_panic_is_reachable "$out/$1/link.txt"; then
+        echo "    a panic is reachable from an exported function (undefined sunsafepoint_panic_is_reachable):"
+    fi
+    grep -E "undefined reference|error" "$out/$1/link.txt" | head -5 | sed 's/^/    /'
+}
+
+cortex_m=(-mthumb -mfloat-abi=hard tests/cross/cortex_m.c -T tests/cross/cortex_m.ld)
+semihosting=(-nographic -monitor none -serial null -semihosting-config enable=on,target=native,chardev=console)
+
+t=$SECONDS
+if link m4f arm-none-eabi-gcc -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 "${cortex_m[@]}" "${bare[@]}" "${src[@]}"; then
+    check m4f thumbv7em-none-eabihf Cortex-M4F "qemu-system-arm -M mps2-an386" "$t" \
+        qemu-system-arm -M mps2-an386 "${semihosting[@]}" -chardev "file,id=console,path=$out/m4f/out.txt" \
+        -kernel "$out/m4f/cross_check.elf"
+else link_failed m4f thumbv7em-none-eabihf Cortex-M4F "qemu-system-arm -M mps2-an386"; fi
+
+t=$SECONDS
+if link m7 arm-none-eabi-gcc -mcpu=cortex-m7 -mfpu=fpv5-d16 "${cortex_m[@]}" "${bare[@]}" "${src[@]}"; then
+    check m7 "thumbv7em-none-eabihf+fp64" Cortex-M7 "qemu-system-arm -M mps2-an500" "$t" \
+        qemu-system-arm -M mps2-an500 "${semihosting[@]}" -chardev "file,id=console,path=$out/m7/out.txt" \
+        -kernel "$out/m7/cross_check.elf"
+else link_failed m7 "thumbv7em-none-eabihf+fp64" Cortex-M7 "qemu-system-arm -M mps2-an500"; fi
+
+t=$SECONDS
+if link ppc powerpc-linux-gnu-gcc -static -Wl,--gc-sections "${src[@]}" tests/cross/hosted.c; then
+    check ppc powerpc-unknown-linux-gnu "PowerPC 32 BE" "qemu-ppc" "$t" qemu-ppc "$out/ppc/cross_check.elf"
+else link_failed ppc powerpc-unknown-linux-gnu "PowerPC 32 BE" "qemu-ppc"; fi
+
+t=$SECONDS
+# The LEON3 program shuts QEMU down itself (ta 0 with traps disabled).
+if link leon3 sparc64-linux-gnu-gcc -m32 -mcpu=leon3 -fno-pie -no-pie -static -T tests/cross/leon3.ld "${bare[@]}" \
+    "${src[@]}" tests/cross/leon3.c; then
+    check leon3 sparc-unknown-none-elf "SPARC V8 LEON3" "qemu-system-sparc -M leon3_generic" "$t" \
+        qemu-system-sparc -M leon3_generic -nographic -monitor none -kernel "$out/leon3/cross_check.elf"
+else link_failed leon3 sparc-unknown-none-elf "SPARC V8 LEON3" "qemu-system-sparc -M leon3_generic"; fi
+
+t=$SECONDS
+if link riscv64 riscv64-linux-gnu-gcc -static -Wl,--gc-sections "${src[@]}" tests/cross/hosted.c; then
+    check riscv64 riscv64gc-unknown-linux-gnu "RISC-V RV64GC" "qemu-riscv64" "$t" qemu-riscv64 "$out/riscv64/cross_check.elf"
+else link_failed riscv64 riscv64gc-unknown-linux-gnu "RISC-V RV64GC" "qemu-riscv64"; fi
+
+# ---- The tree -----------------------------------------------------------------------------
+if [ -n "$lock_before" ] && [ "$(git hash-object Cargo.lock)" != "$lock_before" ]; then
+    echo "FAIL: the builds changed Cargo.lock"
+    failed=1
+fi
+if [ "$(git status --porcelain 2> /dev/null || true)" != "$status_before" ]; then
+    echo "FAIL: the builds changed the source tree (git status)"
+    failed=1
+fi
+echo "cross test: builds $((build_done - start)) s, total $((SECONDS - start)) s"
+exit $failed
