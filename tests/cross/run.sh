@@ -86,7 +86,24 @@ bare=(-ffreestanding -nostdlib -fno-unwind-tables -fno-asynchronous-unwind-table
 src=(tests/cross/check.c)
 
 mkdir -p "$out/host"
-gcc "${cflags[@]}" "${src[@]}" tests/cross/hosted.c target/release/libsunsafepoint.a -o "$out/host/cross_check"
+rm -f "$out/host/cross_check" "$out/host/out.txt"
+host_cases=0
+failed=0
+if ! gcc "${cflags[@]}" "${src[@]}" tests/cross/hosted.c target/release/libsunsafepoint.a -o "$out/host/cross_check" \
+    > "$out/host/link.txt" 2>&1; then
+    failed=1
+    echo "FAIL x86_64-unknown-linux-gnu (the host): the test program does not link"
+    if grep -q sunsafepoint_panic_is_reachable "$out/host/link.txt"; then
+        echo "    a panic is reachable from an exported function (undefined sunsafepoint_panic_is_reachable):"
+    fi
+    grep -E "undefined reference|error" "$out/host/link.txt" | head -5 | sed 's/^/    /'
+elif ! "$out/host/cross_check" > "$out/host/out.txt"; then
+    failed=1
+    echo "FAIL x86_64-unknown-linux-gnu (the host): the test program failed"
+    grep -E '^(FAIL|memo check .*FAILED)' "$out/host/out.txt" | head -5 | sed 's/^/    /'
+else
+    host_cases=$(grep -c '^[0-9]' "$out/host/out.txt")
+fi
 
 # link NAME COMPILER FLAGS... : links $out/NAME/cross_check.elf with its map; 1 if it fails.
 link() {
@@ -97,14 +114,6 @@ link() {
 }
 
 # ---- Runs ---------------------------------------------------------------------------------
-"$out/host/cross_check" > "$out/host/out.txt" || {
-    echo "FAIL x86-64 host: the host program failed"
-    grep FAIL "$out/host/out.txt" | head
-    exit 1
-}
-host_cases=$(grep -c '^[0-9]' "$out/host/out.txt")
-
-failed=0
 
 # first_difference TARGET HOST: the number of the first line that differs (or is missing).
 first_difference() {
@@ -127,7 +136,11 @@ check() {
         timeout 300 "$@" > "$output" 2> "$out/$name/run.txt" || true
     fi
     memo=$(grep -c '^memo check .*: PASSED$' "$output" || true)
-    if cmp -s "$output" "$out/host/out.txt"; then
+    if [ "$host_cases" -eq 0 ]; then
+        failed=1
+        printf 'FAIL %-27s %-15s %-35s memo checks %s/14 passed; no host output to compare with [%d s]\n' \
+            "$triple" "$processor" "$emulator" "$memo" $((SECONDS - started))
+    elif cmp -s "$output" "$out/host/out.txt"; then
         printf 'PASS %-27s %-15s %-35s memo checks %s/14 passed, %s cases bit-identical to x86-64 [%d s]\n' \
             "$triple" "$processor" "$emulator" "$memo" "$host_cases" $((SECONDS - started))
     else
@@ -150,7 +163,7 @@ check() {
 # link_failed NAME TRIPLE PROCESSOR EMULATOR: the result line of a target whose link failed.
 link_failed() {
     failed=1
-    printf 'FAIL %-27s %-16s %-38s the test program does not link\n' "$2" "$3" "$4"
+    printf 'FAIL %-27s %-15s %-35s the test program does not link\n' "$2" "$3" "$4"
     if grep -q sunsafepoint_panic_is_reachable "$out/$1/link.txt"; then
         echo "    a panic is reachable from an exported function (undefined sunsafepoint_panic_is_reachable):"
     fi
