@@ -14,8 +14,10 @@
 # status, output message and config must be bit-identical. Expected values are never
 # stored: they come from the host run. A link that fails with an undefined reference to
 # `sunsafepoint_panic_is_reachable` means a panic path is reachable from an exported
-# function (capi/runtime). One result line per target; the exit status is non-zero if any
-# target fails. Installs missing Debian packages (apt-get, --no-install-recommends).
+# function (capi/runtime). Then it builds and runs the bare-metal example (a 10 Hz guidance
+# loop, examples/bare-metal) on the Cortex-M4F. One result line per target (and one for the
+# example); the exit status is non-zero if any fails. Installs missing Debian packages
+# (apt-get, --no-install-recommends).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 start=$SECONDS
@@ -204,6 +206,22 @@ t=$SECONDS
 if link riscv64 riscv64-linux-gnu-gcc -static -Wl,--gc-sections "${src[@]}" tests/cross/hosted.c; then
     check riscv64 riscv64gc-unknown-linux-gnu "RISC-V RV64GC" "qemu-riscv64" "$t" qemu-riscv64 "$out/riscv64/cross_check.elf"
 else link_failed riscv64 riscv64gc-unknown-linux-gnu "RISC-V RV64GC" "qemu-riscv64"; fi
+
+# ---- The bare-metal example (examples/bare-metal): a 10 Hz guidance loop on the M4F ----------
+t=$SECONDS
+example=target/bare-metal/guidance_loop.elf
+if SUNSAFEPOINT_LIB="$out/m4f/libsunsafepoint.a" bash examples/bare-metal/build.sh > "$out/example-build.txt" 2>&1 &&
+    timeout 120 qemu-system-arm -M mps2-an386 -nographic -monitor none -serial null -icount shift=4,sleep=off \
+        -semihosting-config enable=on,target=native -kernel "$example" > "$out/example.txt" 2>&1 &&
+    grep -q "^sun acquired" "$out/example.txt"; then
+    printf 'PASS %-27s %-15s %-35s examples/bare-metal: %s [%d s]\n' thumbv7em-none-eabihf Cortex-M4F \
+        "qemu-system-arm -M mps2-an386" "$(tail -n 1 "$out/example.txt")" $((SECONDS - t))
+else
+    failed=1
+    printf 'FAIL %-27s %-15s %-35s examples/bare-metal [%d s]\n' thumbv7em-none-eabihf Cortex-M4F \
+        "qemu-system-arm -M mps2-an386" $((SECONDS - t))
+    tail -n 5 "$out/example-build.txt" "$out/example.txt" 2> /dev/null | sed 's/^/    /'
+fi
 
 # ---- The tree -----------------------------------------------------------------------------
 if [ -n "$lock_before" ] && [ "$(git hash-object Cargo.lock)" != "$lock_before" ]; then
