@@ -54,6 +54,9 @@ cmake -S . -B build/test -DCMAKE_BUILD_TYPE=Release > /dev/null
 cmake --build build/test -j2
 ctest --test-dir build/test --output-on-failure
 
+step "Other processors under QEMU (tests/cross/run.sh)"
+bash tests/cross/run.sh
+
 step "C tests under AddressSanitizer and UndefinedBehaviorSanitizer"
 cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=Debug -DSUNSAFEPOINT_SANITIZE=ON > /dev/null
 cmake --build build/sanitize -j2 --target sunsafepoint_c_tests
