@@ -16,7 +16,7 @@
  *
  * No libm, no libc maths: only integer operations and the four IEEE basic operations,
  * which are correctly rounded on every target (build with -ffp-contract=off).
- * Verifies: SSP-ABI-5 on each target of run.sh */
+ */
 #include <stddef.h>
 #include <stdint.h>
 
