@@ -26,6 +26,9 @@ lock_before=$(git hash-object Cargo.lock 2> /dev/null || true)
 status_before=$(git status --porcelain 2> /dev/null || true)
 
 # ---- Packages -----------------------------------------------------------------------------
+# The static PowerPC and RISC-V programs need the cross C libraries (libc6-dev-*-cross, only
+# recommended by the compilers); the bare-metal programs need no newlib, and qemu-user runs
+# the RISC-V program, so neither libnewlib-arm-none-eabi nor qemu-system-misc is installed.
 packages=(rustc-web cargo-web rust-web-src gcc-arm-none-eabi gcc-powerpc-linux-gnu libc6-dev-powerpc-cross
     gcc-riscv64-linux-gnu libc6-dev-riscv64-cross gcc-sparc64-linux-gnu qemu-user qemu-system-arm qemu-system-sparc)
 missing=()
@@ -132,10 +135,10 @@ check() {
     local output="$out/$name/out.txt" memo line index
     rm -f "$output"
     if [ "$name" = m4f ] || [ "$name" = m7 ]; then
-        timeout 300 "$@" > "$out/$name/run.txt" 2>&1 || true
+        timeout 180 "$@" > "$out/$name/run.txt" 2>&1 || true
         touch "$output"
     else
-        timeout 300 "$@" > "$output" 2> "$out/$name/run.txt" || true
+        timeout 180 "$@" > "$output" 2> "$out/$name/run.txt" || true
     fi
     memo=$(grep -c '^memo check .*: PASSED$' "$output" || true)
     if [ "$host_cases" -eq 0 ]; then
