@@ -44,9 +44,6 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 # ---- Libraries ----------------------------------------------------------------------------
-echo "building the host library (cargo build --release -p sunsafepoint-capi)"
-cargo build --release --locked --quiet -p sunsafepoint-capi
-
 # Debian's cargo and rustc (behind rustup's on PATH), one target directory for every
 # cross build; per-target flags through CARGO_TARGET_<TRIPLE>_RUSTFLAGS in the caller's
 # environment (RUSTFLAGS would override them).
@@ -72,16 +69,27 @@ for pair in m4f:thumbv7em-none-eabihf ppc:powerpc-unknown-linux-gnu leon3:sparc-
     mkdir -p "$out/${pair%%:*}"
     cp "target/cross/${pair#*:}/release/libsunsafepoint.a" "$out/${pair%%:*}/"
 done
+# The host library (for the expected values) builds alongside the Cortex-M7 build, which is
+# mostly one compiler process at a time (core), so the two share the two cores well.
+echo "building the host library (cargo build --release -p sunsafepoint-capi) and the Cortex-M7 library"
+cargo build --release --locked --quiet -p sunsafepoint-capi > "$out/cargo-host.log" 2>&1 &
+host_build=$!
 # The Cortex-M7 build has the M4F's triple and output path: its archive is copied at once.
 # (rustc warns that fp64 is not a known feature of the target, and passes it to LLVM.)
 if ! CARGO_TARGET_THUMBV7EM_NONE_EABIHF_RUSTFLAGS="-C target-cpu=cortex-m7 -C target-feature=+fp64" debian_cargo \
     --target thumbv7em-none-eabihf > "$out/cargo-m7.log" 2>&1; then
     cat "$out/cargo-m7.log"
     echo "FAIL: the Cortex-M7 build failed"
+    wait "$host_build" || true
     exit 1
 fi
 mkdir -p "$out/m7"
 cp target/cross/thumbv7em-none-eabihf/release/libsunsafepoint.a "$out/m7/"
+if ! wait "$host_build"; then
+    cat "$out/cargo-host.log"
+    echo "FAIL: the host build failed"
+    exit 1
+fi
 build_done=$SECONDS
 
 # ---- Programs -----------------------------------------------------------------------------
