@@ -10,9 +10,12 @@ project(sunsafepoint VERSION ${_sunsafepoint_version} LANGUAGES C)
 # Cargo builds the library; CMake imports what it leaves. No Corrosion: it is fetched at
 # configure time.
 find_program(SUNSAFEPOINT_CARGO cargo REQUIRED)
-set(SUNSAFEPOINT_CARGO_DIR "${CMAKE_CURRENT_BINARY_DIR}/cargo")
-set(SUNSAFEPOINT_STATIC_LIB "${SUNSAFEPOINT_CARGO_DIR}/release/libsunsafepoint.a")
-set(_sunsafepoint_cargo_shared_lib "${SUNSAFEPOINT_CARGO_DIR}/release/libsunsafepoint.so")
+# Cargo's target directory; the test command points every build at one, so that the
+# release library is built once.
+set(SUNSAFEPOINT_CARGO_TARGET_DIR "${CMAKE_CURRENT_BINARY_DIR}/cargo" CACHE PATH
+    "Cargo target directory the sunsafepoint library is built in")
+set(SUNSAFEPOINT_STATIC_LIB "${SUNSAFEPOINT_CARGO_TARGET_DIR}/release/libsunsafepoint.a")
+set(_sunsafepoint_cargo_shared_lib "${SUNSAFEPOINT_CARGO_TARGET_DIR}/release/libsunsafepoint.so")
 # The shared library under its versioned name, next to the links the loader and the linker
 # look for: libsunsafepoint.so -> libsunsafepoint.so.MAJOR (the SONAME build.rs sets) ->
 # libsunsafepoint.so.MAJOR.MINOR.PATCH.
@@ -27,7 +30,7 @@ add_custom_command(
   OUTPUT "${SUNSAFEPOINT_STATIC_LIB}" "${SUNSAFEPOINT_SHARED_LIB}"
   COMMAND "${SUNSAFEPOINT_CARGO}" build --release --locked --package sunsafepoint-capi
           --manifest-path "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml"
-          --target-dir "${SUNSAFEPOINT_CARGO_DIR}"
+          --target-dir "${SUNSAFEPOINT_CARGO_TARGET_DIR}"
   COMMAND "${CMAKE_COMMAND}" -E make_directory "${SUNSAFEPOINT_LIB_DIR}"
   COMMAND "${CMAKE_COMMAND}" -E copy_if_different "${_sunsafepoint_cargo_shared_lib}" "${SUNSAFEPOINT_SHARED_LIB}"
   COMMAND "${CMAKE_COMMAND}" -E create_symlink "libsunsafepoint.so.${PROJECT_VERSION}"
