@@ -63,18 +63,41 @@ fn trap() -> ! {
     }
 }
 
-// The precompiled `core` of hosted targets (x86_64-unknown-linux-gnu, ...) was built with
-// `panic = "unwind"`, so its unwind tables name the personality routine `rust_eh_personality`
-// even though this library aborts on panic; an optimised LTO build drops those references,
-// an unoptimised one keeps them. Nothing here unwinds, so the routine is never called: an
-// empty symbol satisfies the link. It is defined in assembly because only assembly can make
-// it hidden, so that the shared library does not export it (a `#[no_mangle]` Rust function
-// would be). Bare-metal targets' `core` is built with `panic = "abort"` and needs none.
-#[cfg(not(any(feature = "hosted", target_os = "none")))]
+// The precompiled `core` of hosted targets (x86_64-unknown-linux-gnu, x86_64-pc-windows-gnu,
+// ...) was built with `panic = "unwind"`, so its unwind tables name the personality routine
+// `rust_eh_personality` even though this library aborts on panic; an optimised LTO build drops
+// those references, an unoptimised one keeps them (a `-Zbuild-std=core` build with this
+// workspace's `panic = "abort"` has none). Nothing here unwinds, so the routine is never
+// called: an empty symbol satisfies the link. It is defined in assembly because only assembly
+// can make it hidden, so that the shared library does not export it (a `#[no_mangle]` Rust
+// function would be). Bare-metal targets' `core` is built with `panic = "abort"` and needs
+// none. The directives depend on the object format: ELF (Linux, the BSDs, ...), COFF
+// (Windows: no visibility, a DLL exports only what rustc's export list names) and Mach-O
+// (Apple: a leading underscore, `.private_extern` for hidden).
+#[cfg(not(any(feature = "hosted", target_os = "none", windows, target_vendor = "apple")))]
 core::arch::global_asm!(
     ".pushsection .text.rust_eh_personality,\"ax\",%progbits",
     ".globl rust_eh_personality",
     ".hidden rust_eh_personality",
     "rust_eh_personality:",
+    ".popsection",
+);
+#[cfg(all(not(feature = "hosted"), windows))]
+core::arch::global_asm!(
+    ".pushsection .text$rust_eh_personality,\"xr\"",
+    ".globl rust_eh_personality",
+    ".def rust_eh_personality",
+    ".scl 2",
+    ".type 32",
+    ".endef",
+    "rust_eh_personality:",
+    ".popsection",
+);
+#[cfg(all(not(feature = "hosted"), target_vendor = "apple"))]
+core::arch::global_asm!(
+    ".pushsection __TEXT,__text,regular,pure_instructions",
+    ".globl _rust_eh_personality",
+    ".private_extern _rust_eh_personality",
+    "_rust_eh_personality:",
     ".popsection",
 );
