@@ -1,0 +1,215 @@
+#!/usr/bin/env bash
+# The Windows x86-64 C library and the FMU's win64 binary, under Wine, checked against the
+# Linux x86-64 host.
+#
+# Usage: bash tests/windows/run.sh
+#   SUNSAFEPOINT_FMU_BUILD_DIR  CMake build holding sunsafepoint.fmu (default build/test; if
+#                               the variable is set, the FMU must be there, else its part is
+#                               skipped when there is none)
+#
+# 1. tests/windows/build.sh builds the Windows library (target/windows/dist/: sunsafepoint.dll,
+#    its import libraries libsunsafepoint.dll.a and sunsafepoint.lib, libsunsafepoint.a) and,
+#    from the Linux sunsafepoint.fmu, the FMU for linux64 and win64 (target/windows/sunsafepoint.fmu).
+# 2. The cross test program (tests/cross/check.c with tests/cross/hosted.c: the memo checks
+#    1-7 and 50,000 hashed cases) is linked with x86_64-w64-mingw32-gcc twice, against the
+#    static library and through the DLL's import library, run by wine64, and its output (CR
+#    LF line ends stripped) compared line for line with the same program on the host, against
+#    the host's `cargo build --release` library: every bit must be the same.
+# 3. The DLL must export exactly the functions the header declares (as tests/abi/exports.cmake
+#    checks for the Linux shared library) and import nothing but KERNEL32.dll and msvcrt.dll;
+#    the import library sunsafepoint.lib must give a program the same imports as libsunsafepoint.dll.a.
+# 4. tests/windows/fmu_master.c, built for Windows (LoadLibrary) and for Linux (dlopen), steps
+#    the FMU's win64 and linux64 binaries through the memo's checks: the same bits. The win64
+#    binary must export fmi2* functions only and import nothing but KERNEL32.dll and msvcrt.dll.
+# Wine runs in a prefix of its own, target/windows/wineprefix (WINEDEBUG=-all). Installs
+# missing Debian packages (apt-get, --no-install-recommends). Outputs go to target/; the
+# source tree and Cargo.lock must be left as they were.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+start=$SECONDS
+out=target/windows/test
+dist=target/windows/dist
+lock_before=$(git hash-object Cargo.lock 2> /dev/null || true)
+status_before=$(git status --porcelain 2> /dev/null || true)
+failed=0
+fail() {
+    failed=1
+    echo "FAIL $*"
+}
+
+# ---- Packages (the build's own in build.sh) ------------------------------------------------
+if ! dpkg-query -W -f='${Status}' wine64 2> /dev/null | grep -q "install ok installed"; then
+    echo "installing wine64"
+    sudo_if_needed=""
+    if [ "$(id -u)" -ne 0 ]; then sudo_if_needed="sudo"; fi
+    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends wine64 > /dev/null
+fi
+wine=$(command -v wine64 || echo /usr/lib/wine/wine64)
+wineserver=$(command -v wineserver || echo /usr/lib/wine/wineserver)
+
+# ---- Builds -------------------------------------------------------------------------------
+fmu_dir=${SUNSAFEPOINT_FMU_BUILD_DIR:-build/test}
+linux_fmu=""
+if [ -f "$fmu_dir/sunsafepoint.fmu" ]; then
+    linux_fmu=$fmu_dir/sunsafepoint.fmu
+elif [ -n "${SUNSAFEPOINT_FMU_BUILD_DIR:-}" ]; then
+    fail "no sunsafepoint.fmu in $fmu_dir (build the CMake target sunsafepoint_fmu there)"
+else
+    echo "SKIP the FMU's win64 binary: no $fmu_dir/sunsafepoint.fmu (build the CMake target sunsafepoint_fmu)"
+fi
+bash tests/windows/build.sh ${linux_fmu:+"$linux_fmu"}
+
+echo "building the host library (cargo build --release -p sunsafepoint-capi)"
+cargo build --release --locked --quiet -p sunsafepoint-capi
+build_done=$SECONDS
+
+cflags=(-std=c99 -O2 -Wall -Wextra -Werror -ffp-contract=off -Iinclude)
+src=(tests/cross/check.c tests/cross/hosted.c)
+rm -rf "$out"
+mkdir -p "$out/host" "$out/static" "$out/dll" "$out/lib" "$out/fmu"
+gcc "${cflags[@]}" "${src[@]}" target/release/libsunsafepoint.a -o "$out/host/cross_check"
+"$out/host/cross_check" > "$out/host/out.txt" || fail "the host program failed"
+host_cases=$(grep -c '^[0-9]' "$out/host/out.txt" || true)
+
+mingw() { x86_64-w64-mingw32-gcc "${cflags[@]}" -static-libgcc "$@"; }
+mingw "${src[@]}" "$dist/libsunsafepoint.a" -Wl,--gc-sections -o "$out/static/cross_check.exe"
+mingw "${src[@]}" "$dist/libsunsafepoint.dll.a" -o "$out/dll/cross_check.exe"
+mingw "${src[@]}" "$dist/sunsafepoint.lib" -o "$out/lib/cross_check.exe"
+cp "$dist/sunsafepoint.dll" "$out/dll/"
+
+# dll_exports FILE, dll_imports FILE: the export table's names, the imported DLLs, one a line.
+dll_exports() {
+    x86_64-w64-mingw32-objdump -p "$1" | awk '/^\[Ordinal\/Name Pointer\] Table/ { on = 1; next }
+        on && NF == 0 { on = 0 } on { print $NF }'
+}
+dll_imports() { x86_64-w64-mingw32-objdump -p "$1" | sed -n 's/^\tDLL Name: //p'; }
+# imported_functions FILE DLL: the functions FILE imports from DLL, on one line.
+imported_functions() {
+    x86_64-w64-mingw32-objdump -p "$1" | awk -v dll="$2" '/^\tDLL Name: / { on = ($3 == dll); next }
+        on && NF == 0 { on = 0 } on && $1 ~ /^[0-9a-f]+$/ && NF >= 3 { print $NF }' | sort | tr '\n' ' '
+}
+
+# ---- Exports and imports ------------------------------------------------------------------
+declared=$(grep -E '^([A-Za-z_][A-Za-z0-9_]* )+\*?SunSafePoint_[A-Za-z0-9_]*\(' include/sunsafepoint.h |
+    grep -oE 'SunSafePoint_[A-Za-z0-9_]*\(' | tr -d '(' | sort)
+exported=$(dll_exports "$dist/sunsafepoint.dll" | sort)
+if [ -n "$declared" ] && [ "$exported" = "$declared" ]; then
+    echo "PASS sunsafepoint.dll exports exactly the header's functions: $(echo $exported)"
+else
+    fail "sunsafepoint.dll exports $(echo $exported); the header declares $(echo $declared)"
+fi
+# system_only FILE [ALSO]: FILE imports only the system's DLLs (and ALSO).
+system_only() {
+    local file=$1 also=${2:-} dll ok=1
+    for dll in $(dll_imports "$file"); do
+        case "$dll" in KERNEL32.dll | msvcrt.dll | "$also") ;; *) ok=0 ;; esac
+    done
+    if [ $ok -eq 1 ]; then
+        echo "PASS $file imports $(dll_imports "$file" | tr '\n' ' ')"
+    else
+        fail "$file imports $(dll_imports "$file" | tr '\n' ' ')(only KERNEL32.dll, msvcrt.dll ${also:+and $also} allowed)"
+    fi
+}
+system_only "$dist/sunsafepoint.dll"
+echo "    from KERNEL32.dll: $(imported_functions "$dist/sunsafepoint.dll" KERNEL32.dll)"
+echo "    from msvcrt.dll: $(imported_functions "$dist/sunsafepoint.dll" msvcrt.dll)"
+system_only "$out/static/cross_check.exe"
+system_only "$out/dll/cross_check.exe" sunsafepoint.dll
+if [ "$(imported_functions "$out/lib/cross_check.exe" sunsafepoint.dll)" = \
+    "$(imported_functions "$out/dll/cross_check.exe" sunsafepoint.dll)" ] &&
+    grep -qx sunsafepoint.dll <<< "$(dll_imports "$out/lib/cross_check.exe")"; then
+    echo "PASS sunsafepoint.lib links like libsunsafepoint.dll.a: $(imported_functions "$out/lib/cross_check.exe" sunsafepoint.dll)"
+else
+    fail "a program linked with sunsafepoint.lib imports other functions than one linked with libsunsafepoint.dll.a"
+fi
+echo "    sunsafepoint.dll: $(stat -c %s "$dist/sunsafepoint.dll") bytes"
+
+# ---- Wine ---------------------------------------------------------------------------------
+export WINEPREFIX="$PWD/target/windows/wineprefix" WINEDEBUG=-all WINEDLLOVERRIDES="mscoree,mshtml="
+unset DISPLAY WAYLAND_DISPLAY
+t=$SECONDS
+if [ ! -f "$WINEPREFIX/system.reg" ]; then
+    mkdir -p "$WINEPREFIX"
+    "$wine" wineboot --init > "$out/wineboot.txt" 2>&1 || true
+    "$wineserver" -w
+    echo "    Wine prefix created (first start) in $((SECONDS - t)) s: $WINEPREFIX"
+fi
+
+# run_case NAME WHAT: runs NAME/cross_check.exe under Wine and compares with the host.
+run_case() {
+    local name=$1 what=$2 t=$SECONDS line memo
+    (cd "$out/$name" && timeout 300 "$wine" cross_check.exe > raw.txt 2> run.txt) || true
+    tr -d '\r' < "$out/$name/raw.txt" > "$out/$name/out.txt"
+    memo=$(grep -c '^memo check .*: PASSED$' "$out/$name/out.txt" || true)
+    if [ "$host_cases" -gt 0 ] && cmp -s "$out/$name/out.txt" "$out/host/out.txt"; then
+        printf 'PASS x86_64-pc-windows-gnu %-38s memo checks %s/14 passed, %s cases bit-identical to x86-64 Linux [%d s]\n' \
+            "$what" "$memo" "$host_cases" $((SECONDS - t))
+    else
+        fail "$(printf 'x86_64-pc-windows-gnu %-38s memo checks %s/14 passed, output differs from x86-64 Linux [%d s]' \
+            "$what" "$memo" $((SECONDS - t)))"
+        line=$(diff "$out/$name/out.txt" "$out/host/out.txt" | head -3 | sed 's/^/    /' || true)
+        echo "$line"
+        tail -n 3 "$out/$name/run.txt" | sed 's/^/    wine: /'
+    fi
+}
+run_case static "static (libsunsafepoint.a), wine64"
+run_case dll "DLL (libsunsafepoint.dll.a), wine64"
+
+# ---- The FMU ------------------------------------------------------------------------------
+if [ -n "$linux_fmu" ]; then
+    t=$SECONDS
+    fmu=target/windows/sunsafepoint.fmu
+    headers=${SUNSAFEPOINT_FMI2_INCLUDE_DIR:-}
+    if [ -z "$headers" ]; then
+        for python in .venv/bin/python3 python3; do
+            headers=$("$python" -c "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))" \
+                2> /dev/null) && break
+        done
+    fi
+    python3 - "$fmu" "$out/fmu" <<'EOF'
+import re, sys, zipfile
+fmu = zipfile.ZipFile(sys.argv[1])
+names = sorted(fmu.namelist())
+print("    " + sys.argv[1] + ": " + " ".join(names))
+for name in ("binaries/linux64/sunsafepoint.so", "binaries/win64/sunsafepoint.dll"):
+    with open(sys.argv[2] + "/" + name.split("/")[-1], "wb") as f:
+        f.write(fmu.read(name))
+guid = re.search(r"\bguid=\"([^\"]+)\"", fmu.read("modelDescription.xml").decode()).group(1)
+open(sys.argv[2] + "/guid.txt", "w").write(guid)
+EOF
+    guid=$(cat "$out/fmu/guid.txt")
+    master_flags=(-std=c99 -O2 -Wall -Wextra -Wpedantic -Werror -isystem "$headers" tests/windows/fmu_master.c)
+    gcc "${master_flags[@]}" -ldl -o "$out/fmu/fmu_master"
+    x86_64-w64-mingw32-gcc "${master_flags[@]}" -static-libgcc -o "$out/fmu/fmu_master.exe"
+    "$out/fmu/fmu_master" "$out/fmu/sunsafepoint.so" "$guid" > "$out/fmu/linux64.txt" 2> "$out/fmu/linux64.log" || true
+    (cd "$out/fmu" && timeout 120 "$wine" fmu_master.exe sunsafepoint.dll "$guid" > win64.raw 2> win64.log) || true
+    tr -d '\r' < "$out/fmu/win64.raw" > "$out/fmu/win64.txt"
+    steps=$(grep -c '^memo check' "$out/fmu/linux64.txt" || true)
+    if grep -q 'every call returned as documented' "$out/fmu/linux64.txt" &&
+        cmp -s "$out/fmu/win64.txt" "$out/fmu/linux64.txt"; then
+        echo "PASS sunsafepoint.fmu binaries/win64 (wine64) and binaries/linux64: $steps steps of the memo checks, bit-identical [$((SECONDS - t)) s]"
+    else
+        fail "sunsafepoint.fmu binaries/win64 and binaries/linux64 differ, or a call failed:"
+        diff "$out/fmu/win64.txt" "$out/fmu/linux64.txt" | head -4 | sed 's/^/    /' || true
+        tail -n 3 "$out/fmu/win64.log" "$out/fmu/linux64.log" | sed 's/^/    /'
+    fi
+    fmu_exports=$(dll_exports "$out/fmu/sunsafepoint.dll")
+    if [ -n "$fmu_exports" ] && ! grep -qv '^fmi2' <<< "$fmu_exports"; then
+        echo "PASS binaries/win64/sunsafepoint.dll exports $(echo "$fmu_exports" | wc -l) fmi2* functions and nothing else ($(stat -c %s "$out/fmu/sunsafepoint.dll") bytes)"
+    else
+        fail "binaries/win64/sunsafepoint.dll exports other symbols than fmi2*: $(echo "$fmu_exports" | grep -v '^fmi2' | tr '\n' ' ')"
+    fi
+    system_only "$out/fmu/sunsafepoint.dll"
+fi
+"$wineserver" -k 2> /dev/null || true
+
+# ---- The tree -----------------------------------------------------------------------------
+if [ -n "$lock_before" ] && [ "$(git hash-object Cargo.lock)" != "$lock_before" ]; then
+    fail "the builds changed Cargo.lock"
+fi
+if [ "$(git status --porcelain 2> /dev/null || true)" != "$status_before" ]; then
+    fail "the builds changed the source tree (git status)"
+fi
+echo "Windows test: builds $((build_done - start)) s, total $((SECONDS - start)) s"
+exit $failed
