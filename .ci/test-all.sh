@@ -5,7 +5,8 @@
 # Basilisk extension), then runs the Rust tests (including the header drift check and the
 # C ABI test), clippy and rustdoc with warnings as errors, cppcheck with its MISRA C:2012
 # addon, line coverage of src/ (cargo-tarpaulin), the CMake build with its CTest suite, the
-# C tests again under ASan and UBSan, a short fuzz run, builds and installs the Basilisk
+# Windows x86-64 library and FMU binary under Wine (mingw-w64, Debian's Rust), the C tests
+# again under ASan and UBSan, a short fuzz run, builds and installs the Basilisk
 # extension (basilisk/), and runs the cross-language tests against Basilisk (the
 # extension's among them), the FMU's tests with FMPy, and the requirements trace (pytest).
 set -euo pipefail
@@ -54,6 +55,10 @@ cmake -S . -B build/test -DCMAKE_BUILD_TYPE=Release > /dev/null
 # `all` holds the FMU here: its FMI 2.0 headers come from the fmpy in .venv.
 cmake --build build/test -j2 --target all sunsafepoint_fmu
 ctest --test-dir build/test --output-on-failure
+
+step "Windows x86-64 under Wine: the DLL, the static library and the FMU's win64 binary (tests/windows/run.sh)"
+# Adds binaries/win64 to build/test's sunsafepoint.fmu, into target/windows/sunsafepoint.fmu.
+SUNSAFEPOINT_FMU_BUILD_DIR="$PWD/build/test" bash tests/windows/run.sh
 
 step "C tests under AddressSanitizer and UndefinedBehaviorSanitizer"
 cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=Debug -DSUNSAFEPOINT_SANITIZE=ON > /dev/null
