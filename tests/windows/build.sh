@@ -8,8 +8,9 @@
 # linker, and gathers what a Windows user links in target/windows/dist/:
 #   sunsafepoint.dll       the shared library (exports the header's SunSafePoint_* functions)
 #   libsunsafepoint.dll.a  its import library, as the linker wrote it (MinGW: -lsunsafepoint)
-#   sunsafepoint.lib       the same import library under the name MSVC's link.exe expects
-#                          (x86_64-w64-mingw32-dlltool, from sunsafepoint.def)
+#   sunsafepoint.dll.lib   an import library for MSVC's link.exe (x86_64-w64-mingw32-dlltool,
+#                          from sunsafepoint.def; named as Rust's MSVC target names its own,
+#                          whose sunsafepoint.lib is the static library)
 #   sunsafepoint.def       the DLL's exports (for `lib /def:sunsafepoint.def /machine:x64`)
 #   libsunsafepoint.a      the static library (MinGW; no DLL needed at run time)
 #   sunsafepoint.h         the header
@@ -69,7 +70,7 @@ cp "$release/sunsafepoint.dll" "$release/libsunsafepoint.dll.a" "$release/libsun
     echo "EXPORTS"
     dll_exports "$dist/sunsafepoint.dll" | sed 's/^/    /'
 } > "$dist/sunsafepoint.def"
-x86_64-w64-mingw32-dlltool -m i386:x86-64 -d "$dist/sunsafepoint.def" -D sunsafepoint.dll -l "$dist/sunsafepoint.lib"
+x86_64-w64-mingw32-dlltool -m i386:x86-64 -d "$dist/sunsafepoint.def" -D sunsafepoint.dll -l "$dist/sunsafepoint.dll.lib"
 echo "Windows library in $dist: $(cd "$dist" && ls | tr '\n' ' ')"
 
 # ---- The FMU's win64 binary ---------------------------------------------------------------

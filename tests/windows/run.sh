@@ -8,7 +8,7 @@
 #                               skipped when there is none)
 #
 # 1. tests/windows/build.sh builds the Windows library (target/windows/dist/: sunsafepoint.dll,
-#    its import libraries libsunsafepoint.dll.a and sunsafepoint.lib, libsunsafepoint.a) and,
+#    its import libraries libsunsafepoint.dll.a and sunsafepoint.dll.lib, libsunsafepoint.a) and,
 #    from the Linux sunsafepoint.fmu, the FMU for linux64 and win64 (target/windows/sunsafepoint.fmu).
 # 2. The cross test program (tests/cross/check.c with tests/cross/hosted.c: the memo checks
 #    1-7 and 50,000 hashed cases) is linked with x86_64-w64-mingw32-gcc twice, against the
@@ -17,7 +17,7 @@
 #    the host's `cargo build --release` library: every bit must be the same.
 # 3. The DLL must export exactly the functions the header declares (as tests/abi/exports.cmake
 #    checks for the Linux shared library) and import nothing but KERNEL32.dll and msvcrt.dll;
-#    the import library sunsafepoint.lib must give a program the same imports as libsunsafepoint.dll.a.
+#    the import library sunsafepoint.dll.lib must give a program the same imports as libsunsafepoint.dll.a.
 # 4. tests/windows/fmu_master.c, built for Windows (LoadLibrary) and for Linux (dlopen), steps
 #    the FMU's win64 and linux64 binaries through the memo's checks: the same bits. The win64
 #    binary must export fmi2* functions only and import nothing but KERNEL32.dll and msvcrt.dll.
@@ -75,7 +75,7 @@ host_cases=$(grep -c '^[0-9]' "$out/host/out.txt" || true)
 mingw() { x86_64-w64-mingw32-gcc "${cflags[@]}" -static-libgcc "$@"; }
 mingw "${src[@]}" "$dist/libsunsafepoint.a" -Wl,--gc-sections -o "$out/static/cross_check.exe"
 mingw "${src[@]}" "$dist/libsunsafepoint.dll.a" -o "$out/dll/cross_check.exe"
-mingw "${src[@]}" "$dist/sunsafepoint.lib" -o "$out/lib/cross_check.exe"
+mingw "${src[@]}" "$dist/sunsafepoint.dll.lib" -o "$out/lib/cross_check.exe"
 cp "$dist/sunsafepoint.dll" "$out/dll/"
 
 # dll_exports FILE, dll_imports FILE: the export table's names, the imported DLLs, one a line.
@@ -119,9 +119,9 @@ system_only "$out/dll/cross_check.exe" sunsafepoint.dll
 if [ "$(imported_functions "$out/lib/cross_check.exe" sunsafepoint.dll)" = \
     "$(imported_functions "$out/dll/cross_check.exe" sunsafepoint.dll)" ] &&
     grep -qx sunsafepoint.dll <<< "$(dll_imports "$out/lib/cross_check.exe")"; then
-    echo "PASS sunsafepoint.lib links like libsunsafepoint.dll.a: $(imported_functions "$out/lib/cross_check.exe" sunsafepoint.dll)"
+    echo "PASS sunsafepoint.dll.lib links like libsunsafepoint.dll.a: $(imported_functions "$out/lib/cross_check.exe" sunsafepoint.dll)"
 else
-    fail "a program linked with sunsafepoint.lib imports other functions than one linked with libsunsafepoint.dll.a"
+    fail "a program linked with sunsafepoint.dll.lib imports other functions than one linked with libsunsafepoint.dll.a"
 fi
 echo "    sunsafepoint.dll: $(stat -c %s "$dist/sunsafepoint.dll") bytes"
 
