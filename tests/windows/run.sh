@@ -20,7 +20,8 @@
 #    the import library sunsafepoint.dll.lib must give a program the same imports as libsunsafepoint.dll.a.
 # 4. tests/windows/fmu_master.c, built for Windows (LoadLibrary) and for Linux (dlopen), steps
 #    the FMU's win64 and linux64 binaries through the memo's checks: the same bits. The win64
-#    binary must export fmi2* functions only and import nothing but KERNEL32.dll and msvcrt.dll.
+#    binary must export fmi2* functions only and import nothing but KERNEL32.dll and msvcrt.dll;
+#    where a Python has fmpy (.venv first), fmpy.validation must pass the FMU for both platforms.
 # Wine runs in a prefix of its own, target/windows/wineprefix (WINEDEBUG=-all). Installs
 # missing Debian packages (apt-get, --no-install-recommends). Outputs go to target/; the
 # source tree and Cargo.lock must be left as they were.
@@ -201,6 +202,20 @@ EOF
         fail "binaries/win64/sunsafepoint.dll exports other symbols than fmi2*: $(echo "$fmu_exports" | grep -v '^fmi2' | tr '\n' ' ')"
     fi
     system_only "$out/fmu/sunsafepoint.dll"
+    for python in .venv/bin/python3 python3; do
+        if "$python" -c "import fmpy" 2> /dev/null; then
+            if report=$("$python" -c 'import sys, fmpy
+from fmpy.validation import validate_fmu
+problems, platforms = validate_fmu(sys.argv[1]), fmpy.supported_platforms(sys.argv[1])
+print("problems %s, platforms %s" % (problems, " ".join(platforms)))
+sys.exit(0 if not problems and {"linux64", "win64"} <= set(platforms) else 1)' "$fmu"); then
+                echo "PASS fmpy.validation.validate_fmu($fmu): $report"
+            else
+                fail "fmpy.validation.validate_fmu($fmu): $report"
+            fi
+            break
+        fi
+    done
 fi
 "$wineserver" -k 2> /dev/null || true
 
