@@ -15,8 +15,9 @@
 #
 # `bash .ci/test-all.sh` runs them all and then checks that the working tree is as clean as
 # it was (no lockfile or generated file changed, nothing untracked that .gitignore does not
-# name). `bash .ci/test-all.sh c python` runs the named stages only (each needs only what
-# `setup` gives, which always runs); `--list` names them. Every cargo build is --locked.
+# name). `bash .ci/test-all.sh rust cross` runs the named stages only, after `setup`, which
+# always runs (`windows` and `python` take the FMU that `c` builds); `--list` names them.
+# Every cargo build is --locked.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -91,10 +92,9 @@ stage_cross() {
 }
 
 stage_windows() {
-    if [ -f tests/windows/run.sh ]; then
-        step "windows: Windows x86-64 under Wine (tests/windows/run.sh)"
-        bash tests/windows/run.sh
-    fi
+    step "windows: the DLL, the static library and the FMU's win64 binary under Wine (tests/windows/run.sh)"
+    # Adds binaries/win64 to the `c` stage's sunsafepoint.fmu, into target/windows/sunsafepoint.fmu.
+    SUNSAFEPOINT_FMU_BUILD_DIR="$PWD/build/test" bash tests/windows/run.sh
 }
 
 stage_fuzz() {
