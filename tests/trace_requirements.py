@@ -8,7 +8,7 @@ the tests column naming test identifiers in backticks. The tests are found, not 
 - Rust: every `#[test]` function (proptest cases included) in tests/, src/ and examples/, as
   `path/to/file.rs::name`;
 - pytest: every `test*` function and `Test*` class method in `test_*.py` and `*_test.py`
-  files under tests/ and basilisk/tests/, as `path/to/test_file.py::name`;
+  files under tests/, as `path/to/test_file.py::name`;
 - CTest: every test the CMake project registers (configured afresh in BUILD_DIR, by
   default build/trace; configuring is enough, nothing is built), as the C or C++ source holding the program's `main`, or the script
   it runs (`cmake -P script`, `sh script`, `python script`); CTest variants of one program
@@ -88,11 +88,9 @@ def rust_tests(root):
 
 
 def pytest_files(root):
-    for folder in ("tests", "basilisk/tests"):
-        if (root / folder).is_dir():
-            for path in sorted((root / folder).rglob("*.py")):
-                if path.name.startswith("test_") or path.name.endswith("_test.py"):
-                    yield path
+    for path in sorted((root / "tests").rglob("*.py")):
+        if path.name.startswith("test_") or path.name.endswith("_test.py"):
+            yield path
 
 
 def pytest_tests(root):
