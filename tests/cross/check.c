@@ -5,11 +5,12 @@
  *    the memo's closed forms (tan(pi/8) = sqrt(2) - 1, by Newton's iteration here).
  * 2. A deterministic set of CASES cases, drawn with an integer PRNG (xorshift64): random
  *    configs (edited in place after reset in some cases), sun headings and body rates from
- *    subnormal to near overflow, NaN, infinite and subnormal bit patterns, NULL pointers,
- *    both entry points, one to three updates per case. For each case it prints the case
- *    number and a 64-bit FNV-1a hash of every status and every output and config value
- *    (bit patterns as uint64 values, so byte order does not matter), and checks on the spot
- *    that a refused update left the output and the config untouched. run.sh compares the
+ *    subnormal to near overflow, NaN, infinite and subnormal bit patterns, NULL and
+ *    misaligned pointers, both entry points, one to three updates per case. For each case
+ *    it prints the case number and a 64-bit FNV-1a hash of every status and every output
+ *    and config value (bit patterns as uint64 values, so byte order does not matter), and
+ *    checks on the spot the status rule: a refused update left the output and the config
+ *    untouched, and a non-finite sun heading gave the no-sun guidance. run.sh compares the
  *    target's lines with the host's: every bit must be the same.
  * 3. A summary: the status and branch counts (each must be non-zero, so the set keeps
  *    covering every status and branch) and a hash of all case hashes.
@@ -380,7 +381,14 @@ static double random_rate(void) {
 enum { BRANCH_NORMAL, BRANCH_NO_SUN, BRANCH_ALIGNED, BRANCH_OPPOSED, BRANCH_SPIN, BRANCHES };
 static const char *const BRANCH_NAMES[BRANCHES] = {"normal", "no-sun", "aligned", "opposed", "spin"};
 
-static uint32_t reset_counts[8], update_counts[8], branch_counts[BRANCHES], edited_ok, edited_refused;
+/* Status values 0 (SUNSAFEPOINT_STATUS_OK) to 8 (SUNSAFEPOINT_STATUS_MISALIGNED_POINTER). */
+#define STATUSES 9
+static uint32_t reset_counts[STATUSES], update_counts[STATUSES], branch_counts[BRANCHES], edited_ok, edited_refused;
+/* An output message one byte off its alignment: the update must refuse it untouched. */
+static union {
+    double alignment;
+    unsigned char bytes[sizeof(AttGuidMsgPayload) + 1];
+} misaligned_out;
 static int tracing;
 
 static void trace_value(const char *name, double x) {
@@ -573,7 +581,7 @@ static uint64_t run_case(long index) {
         trace_status("no reset", status);
     } else {
         status = SunSafePoint_reset(&config, (uint64_t)index);
-        reset_counts[status >= 0 && status < 8 ? status : 0]++;
+        reset_counts[status >= 0 && status < STATUSES ? status : 0]++;
         trace_status("reset", status);
     }
     reset_ok = status == SUNSAFEPOINT_STATUS_OK;
@@ -590,7 +598,9 @@ static uint64_t run_case(long index) {
     for (u = 0; u < updates; u++) {
         SunSafePointConfig before = config;
         AttGuidMsgPayload out_before;
-        uint32_t nav = below(2), null_arg = below(100) < 3 ? 1 + below(4) : 0;
+        /* bad_arg 1-4: that argument NULL; 5: the output message misaligned. */
+        uint32_t nav = below(2), bad_arg = below(100) < 4 ? 1 + below(5) : 0;
+        AttGuidMsgPayload *out_arg = bad_arg == 4 ? NULL : &out;
         double omega[3];
         random_sun(sun.vehSunPntBdy, &config, reset_ok);
         random_vector(omega, 0.5);
@@ -615,24 +625,43 @@ static uint64_t run_case(long index) {
         out_before = out;
         if (tracing) {
             out_str(nav ? "  update through SunSafePoint_updateNav" : "  update through SunSafePoint_update");
-            if (null_arg) {
-                out_str(", NULL argument ");
-                out_dec(null_arg);
+            if (bad_arg) {
+                out_str(bad_arg == 5 ? ", misaligned output" : ", NULL argument ");
+                if (bad_arg < 5) out_dec(bad_arg);
             }
             out_str(":\n");
             trace_vec("vehSunPntBdy", sun.vehSunPntBdy);
             trace_vec(nav ? "omega_BN_B" : "AngVelBody", omega);
         }
+        if (bad_arg == 5) {
+            memset(misaligned_out.bytes, 0xA5, sizeof misaligned_out.bytes);
+            out_arg = (AttGuidMsgPayload *)(void *)(misaligned_out.bytes + 1);
+        }
         if (nav) {
-            status = SunSafePoint_updateNav(null_arg == 1 ? NULL : &config, 0, null_arg == 2 ? NULL : &sun,
-                                            null_arg == 3 ? NULL : &rate_nav, null_arg == 4 ? NULL : &out);
+            status = SunSafePoint_updateNav(bad_arg == 1 ? NULL : &config, 0, bad_arg == 2 ? NULL : &sun,
+                                            bad_arg == 3 ? NULL : &rate_nav, out_arg);
         } else {
-            status = SunSafePoint_update(null_arg == 1 ? NULL : &config, 0, null_arg == 2 ? NULL : &sun,
-                                         null_arg == 3 ? NULL : &rate_imu, null_arg == 4 ? NULL : &out);
+            status = SunSafePoint_update(bad_arg == 1 ? NULL : &config, 0, bad_arg == 2 ? NULL : &sun,
+                                         bad_arg == 3 ? NULL : &rate_imu, out_arg);
         }
         trace_status("update", status);
-        if (status >= 0 && status < 8) update_counts[status]++;
-        if (status == SUNSAFEPOINT_STATUS_OK) {
+        if (status >= 0 && status < STATUSES) update_counts[status]++;
+        if (bad_arg == 5) {
+            for (i = 0; i < (int)sizeof misaligned_out.bytes; i++) {
+                if (misaligned_out.bytes[i] != 0xA5) fail("an update wrote through a misaligned output");
+            }
+            if (status != SUNSAFEPOINT_STATUS_MISALIGNED_POINTER) fail("a misaligned output was not refused");
+        }
+        if (status == SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR) {
+            /* The heading is not finite: the memo's no-sun guidance, the telemetry kept. */
+            for (i = 0; i < 3; i++) {
+                if (bits_of(out.sigma_BR[i]) != 0 || bits_of(out.domega_RN_B[i]) != 0 ||
+                    bits_of(out.omega_RN_B[i]) != bits_of(before.omega_RN_B[i]) ||
+                    bits_of(out.omega_BR_B[i]) != bits_of(omega[i] - before.omega_RN_B[i]))
+                    fail("a non-finite sun heading did not give the no-sun guidance");
+            }
+            if (!same_config(&config, &before)) fail("a non-finite sun heading changed the telemetry");
+        } else if (status == SUNSAFEPOINT_STATUS_OK) {
             for (i = 0; i < 3; i++) {
                 if (!is_finite(out.sigma_BR[i]) || !is_finite(out.omega_BR_B[i]) || !is_finite(out.omega_RN_B[i]) ||
                     !is_finite(out.domega_RN_B[i]))
@@ -685,7 +714,7 @@ int cross_test_main(long verbose_case) {
     }
 
     /* The set must keep covering every status and branch: none of these may be zero. */
-    for (i = 0; i < 8; i++) {
+    for (i = 0; i < STATUSES; i++) {
         if (update_counts[i] == 0) fail("a status no update returned");
     }
     if (reset_counts[SUNSAFEPOINT_STATUS_OK] == 0 || reset_counts[SUNSAFEPOINT_STATUS_NULL_POINTER] == 0 ||
@@ -698,7 +727,7 @@ int cross_test_main(long verbose_case) {
     if (edited_ok == 0 || edited_refused == 0) fail("no edited config accepted, or none refused");
 
     out_str("summary: update statuses");
-    for (i = 0; i < 8; i++) {
+    for (i = 0; i < STATUSES; i++) {
         out_char(' ');
         out_dec(update_counts[i]);
     }
