@@ -104,7 +104,9 @@ stage_fuzz() {
 
 stage_python() {
     step "python: the Basilisk extension (basilisk/) built and installed"
-    python -m pip install --quiet --disable-pip-version-check --no-build-isolation ./basilisk
+    # Its CMake build takes the library from the shared cargo target directory too.
+    SKBUILD_CMAKE_DEFINE="SUNSAFEPOINT_CARGO_TARGET_DIR=$CARGO_TARGET_DIR" \
+        python -m pip install --quiet --disable-pip-version-check --no-build-isolation ./basilisk
     step "python: pytest against Basilisk 2.12.1 and exact arithmetic, the extension, the FMUs, the requirements trace"
     # tests/python/test_fmu.py takes the FMUs from the `c` stage's build when it is there.
     SUNSAFEPOINT_FMU_BUILD_DIR="$PWD/build/test" pytest -q tests/python
