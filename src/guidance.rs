@@ -28,7 +28,7 @@
 //!   series after a table reduction (`atan_of_ratio`), not a library call.
 //!
 //! The instruction counts per update are measured by `benches/run_instruction_counts.sh`
-//! (docs/instruction-counts.md); some of the shapes below exist for the code the compiler
+//! (docs/performance.md); some of the shapes below exist for the code the compiler
 //! makes of them, and say so.
 
 #![allow(non_snake_case)]
