@@ -9,7 +9,9 @@ seconds="${1:-20}"
 # The host's own triple, given explicitly so that the coverage flags of .cargo/config.toml
 # stay off build scripts (which would not link with them).
 host="$(rustc -vV | sed -n 's/^host: //p')"
-cargo build --release --quiet --locked --target "$host"
+# Its own target directory whatever the caller's CARGO_TARGET_DIR: the instrumented build
+# shares nothing with an ordinary one.
+cargo build --release --quiet --locked --target "$host" --target-dir target
 mkdir -p corpus/reset_update artifacts
 log="$(mktemp)"
 trap 'rm -f "$log"' EXIT
