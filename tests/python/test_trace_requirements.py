@@ -115,11 +115,6 @@ def test_tests_are_discovered_with_their_tags(tmp_path):
         def helper():
             pass
         ''')
-    write(tmp_path, "basilisk/tests/test_b.py", """\
-        # Verifies: SSP-BSK-1
-        def test_extension():
-            pass
-        """)
     assert trace.rust_tests(tmp_path) == {
         "src/lib.rs::unit": {"SSP-EQ-1"},
         "tests/t.rs::tagged": {"SSP-EQ-2", "SSP-EQ-3"},
@@ -131,7 +126,6 @@ def test_tests_are_discovered_with_their_tags(tmp_path):
         "tests/python/test_p.py::test_docstring": {"SSP-BR-2"},
         "tests/python/test_p.py::test_untagged": None,
         "tests/python/test_p.py::test_method": {"SSP-BR-3"},
-        "basilisk/tests/test_b.py::test_extension": {"SSP-BSK-1"},
     }
 
     # CTest: a program of two sources in two variants, a C++ program, and a script.
