@@ -27,7 +27,7 @@
 
 /* The transcription as a C team would export it: one function over the messages. Not
  * inlined, so that callgrind can count its calls as it counts the other two. */
-__attribute__((noinline)) void memo_update_messages(const MemoConfig *c, const NavAttMsgPayload *sun,
+__attribute__((noinline)) void memo_update_messages(MemoConfig *c, const NavAttMsgPayload *sun,
                                                      const NavAttMsgPayload *nav, AttGuidMsgPayload *out) {
     memo_update(c, sun->vehSunPntBdy, nav->omega_BN_B, out->sigma_BR, out->omega_BR_B, out->omega_RN_B, out->domega_RN_B);
 }

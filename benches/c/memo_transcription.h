@@ -1,5 +1,9 @@
 /* A plain C transcription of the memo's equations (1)-(7), acos and tan as written: the
- * baseline for what a straightforward implementation costs. Not accurate near 0 and pi. */
+ * baseline for what a straightforward implementation costs. Not accurate near 0 and pi.
+ * It stores every output the equations define and nothing more: the message fields
+ * sigma_BR, omega_BR_B, omega_RN_B, domega_RN_B and, as Basilisk and sunsafepoint keep them
+ * in the config, the telemetry sunAngleErr (eq. 2's angle, with a usable sun heading) and
+ * sunMnvrVec (eq. 1's unit axis, or eHat180_B, where a rotation is commanded). */
 #ifndef MEMO_TRANSCRIPTION_H
 #define MEMO_TRANSCRIPTION_H
 
@@ -7,11 +11,12 @@
 
 typedef struct {
     double sHatBdyCmd[3], minUnitMag, smallAngle, omega_RN_B[3], sunAxisSpinRate, eHat180_B[3];
+    double sunAngleErr, sunMnvrVec[3]; /* telemetry, written by memo_update */
 } MemoConfig;
 
 static inline double memo_dot(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-static inline void memo_update(const MemoConfig *c, const double s[3], const double omega_BN_B[3], double sigma_BR[3],
+static inline void memo_update(MemoConfig *c, const double s[3], const double omega_BN_B[3], double sigma_BR[3],
                                double omega_BR_B[3], double omega_RN_B[3], double domega_RN_B[3]) {
     double sn = sqrt(memo_dot(s, s));
     int i;
@@ -19,6 +24,7 @@ static inline void memo_update(const MemoConfig *c, const double s[3], const dou
     if (sn > c->minUnitMag) {
         double ct = memo_dot(s, c->sHatBdyCmd) / sn;
         double phi = acos(ct > 1.0 ? 1.0 : (ct < -1.0 ? -1.0 : ct)); /* eq. (2) */
+        c->sunAngleErr = phi;
         if (phi >= c->smallAngle) {
             double e[3], en, t = tan(phi / 4.0);
             if (M_PI - phi < c->smallAngle) {
@@ -29,8 +35,14 @@ static inline void memo_update(const MemoConfig *c, const double s[3], const dou
                 e[2] = s[0] * c->sHatBdyCmd[1] - s[1] * c->sHatBdyCmd[0];
             }
             en = sqrt(memo_dot(e, e));
-            if (en > 0.0) t /= en;
-            for (i = 0; i < 3; i++) sigma_BR[i] = t * e[i]; /* eq. (3) */
+            if (en > 0.0) {
+                double inverse = 1.0 / en;
+                for (i = 0; i < 3; i++) e[i] *= inverse;
+            }
+            for (i = 0; i < 3; i++) {
+                c->sunMnvrVec[i] = e[i];
+                sigma_BR[i] = t * e[i]; /* eq. (3) */
+            }
         }
         for (i = 0; i < 3; i++) omega_RN_B[i] = s[i] / sn * c->sunAxisSpinRate; /* eq. (4) */
     } else {

@@ -1,0 +1,89 @@
+#!/usr/bin/env python3
+"""Prints the cross benchmark's tables from the files benches/cross/run.sh leaves.
+
+Usage: report.py DIR INPUTS
+
+DIR/NAME/{ours,port}.counts: one instruction count per update, branch by branch in the
+order of bench_inputs.h (INPUTS each); .out: the program's "stack BRANCH BYTES" lines;
+.text: the library_text.py / port_text.py line. Ratios are of medians; the goal of issue 17
+is ours <= port in every branch, and no sun at most 1.5 x the port.
+"""
+
+import os
+import statistics
+import sys
+
+TARGETS = [
+    ("m4f", "Cortex-M4F (thumbv7em-none-eabihf, mps2-an386)"),
+    ("m7", "Cortex-M7 +fp64 (mps2-an500)"),
+    ("ppc", "PowerPC 32 (powerpc-unknown-linux-gnu, qemu-ppc)"),
+    ("leon3", "SPARC V8 LEON3 (sparc-unknown-none-elf, leon3_generic)"),
+    ("riscv64", "RISC-V RV64GC (riscv64gc-unknown-linux-gnu, qemu-riscv64)"),
+]
+ORDER = ["normal", "aligned", "opposed", "no-sun", "spin"]  # bench_inputs.h
+SHOWN = ["normal", "no-sun", "aligned", "opposed", "spin"]
+LIMIT = {"no-sun": 1.5}
+
+
+def read(path):
+    return open(path).read().split("\n") if os.path.exists(path) else None
+
+
+def counts(directory, impl, inputs):
+    lines = read(os.path.join(directory, f"{impl}.counts"))
+    if not lines:
+        return None
+    values = [int(x) for x in lines if x.strip()]
+    if len(values) != inputs * len(ORDER):
+        return None
+    return {b: values[i * inputs:(i + 1) * inputs] for i, b in enumerate(ORDER)}
+
+
+def stacks(directory, impl):
+    lines = read(os.path.join(directory, f"{impl}.out")) or []
+    found = {}
+    for line in lines:
+        fields = line.split()
+        if len(fields) >= 3 and fields[0] == "stack":
+            found[fields[1]] = int(fields[2])
+    return found
+
+
+def spread(values):
+    median = statistics.median(values)
+    low, high = min(values), max(values)
+    text = f"{median:,.0f}" if low == high else f"{median:,.0f} ({low:,}-{high:,})"
+    return median, text
+
+
+def main(root, inputs):
+    verdicts = []
+    for name, title in TARGETS:
+        directory = os.path.join(root, name)
+        ours, port = counts(directory, "ours", inputs), counts(directory, "port", inputs)
+        ours_stack, port_stack = stacks(directory, "ours"), stacks(directory, "port")
+        print(f"\n{title}")
+        print(f"  {'branch':8} {'ours: median (min-max)':>26} {'port: median (min-max)':>26} {'ratio':>6}"
+              f" {'stack ours':>10} {'stack port':>10}")
+        for branch in SHOWN:
+            o = spread(ours[branch]) if ours else (None, "not measured")
+            p = spread(port[branch]) if port else (None, "not measurable" if name == "leon3" else "not measured")
+            ratio = f"{o[0] / p[0]:.3f}" if o[0] and p[0] else "-"
+            print(f"  {branch:8} {o[1]:>26} {p[1]:>26} {ratio:>6} {ours_stack.get(branch, '-'):>10}"
+                  f" {port_stack.get(branch, '-'):>10}")
+            if o[0] and p[0]:
+                met = o[0] / p[0] <= LIMIT.get(branch, 1.0)
+                verdicts.append(f"{name}:{branch}:{'met' if met else 'NOT met'}")
+        for impl in ("ours", "port"):
+            text = read(os.path.join(directory, f"{impl}.text"))
+            if text and text[0]:
+                print(f"  {impl}: {text[0]}")
+    missed = [v for v in verdicts if v.endswith("NOT met")]
+    print(f"\nissue 17 goal (ours <= port per branch, no sun <= 1.5 x), by medians: "
+          f"{len(verdicts) - len(missed)}/{len(verdicts)} met" + (f"; not met: {', '.join(m.rsplit(':', 1)[0] for m in missed)}" if missed else ""))
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    main(sys.argv[1], int(sys.argv[2]))

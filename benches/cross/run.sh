@@ -1,0 +1,163 @@
+#!/usr/bin/env bash
+# Cost and size of one update on five processors, sunsafepoint against the plain C
+# transcription of the memo (benches/c/memo_transcription.h), measured under QEMU.
+# A benchmark, not a test: bash benches/cross/run.sh [INPUTS]   (INPUTS per branch, 16)
+#
+#   m4f      thumbv7em-none-eabihf                 Cortex-M4F   qemu-system-arm -M mps2-an386
+#   m7       thumbv7em-none-eabihf, cortex-m7+fp64 Cortex-M7    qemu-system-arm -M mps2-an500
+#   ppc      powerpc-unknown-linux-gnu             PowerPC 32   qemu-ppc (static)
+#   leon3    sparc-unknown-none-elf, leon3         LEON3        qemu-system-sparc -M leon3_generic
+#   riscv64  riscv64gc-unknown-linux-gnu           RV64GC       qemu-riscv64 (static)
+#
+# The libraries are built as tests/cross/run.sh builds them (Debian's Rust, -Zbuild-std=core,
+# the same target directory, so one build serves both). benches/cross/bench.c is linked
+# twice per target with the start code of tests/cross: with the library (-DBENCH_OURS,
+# -nostdlib on bare metal) and with the transcription (-DBENCH_PORT, the target's libm:
+# newlib nano on ARM, glibc static on PowerPC and RISC-V), both compiled with the same
+# flags (-O2 -ffp-contract=off). Each image runs once under QEMU with
+# -singlestep -d exec,nochain -D LOG (one log line per executed instruction);
+# count_instructions.py counts each update between the two marker functions. The same run
+# prints the stack bytes each update wrote (painting). The libraries' .text comes from the
+# link map (tests/cross/library_text.py), the port's from port_text.py.
+# Results in target/cross/bench/; the tables on standard output.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+start=$SECONDS
+inputs=${1:-16}
+out=target/cross/bench
+
+packages=(rustc-web cargo-web rust-web-src gcc-arm-none-eabi libnewlib-arm-none-eabi gcc-powerpc-linux-gnu
+    libc6-dev-powerpc-cross gcc-riscv64-linux-gnu libc6-dev-riscv64-cross gcc-sparc64-linux-gnu qemu-user
+    qemu-system-arm qemu-system-sparc)
+missing=()
+for package in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$package" 2> /dev/null | grep -q "install ok installed" || missing+=("$package")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    echo "installing ${missing[*]}"
+    sudo_if_needed=""
+    if [ "$(id -u)" -ne 0 ]; then sudo_if_needed="sudo"; fi
+    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null
+fi
+
+# ---- Libraries (as tests/cross/run.sh builds them) -----------------------------------------
+debian_cargo() {
+    env -u RUSTFLAGS -u CARGO_ENCODED_RUSTFLAGS PATH="/usr/bin:$PATH" RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 \
+        CARGO_TARGET_POWERPC_UNKNOWN_LINUX_GNU_LINKER=powerpc-linux-gnu-gcc \
+        CARGO_TARGET_RISCV64GC_UNKNOWN_LINUX_GNU_LINKER=riscv64-linux-gnu-gcc \
+        /usr/bin/cargo build --release --locked --quiet -p sunsafepoint-capi -Zbuild-std=core \
+        --target-dir target/cross "$@"
+}
+mkdir -p "$out"
+echo "building the cross libraries ($(/usr/bin/rustc --version))"
+if ! CARGO_TARGET_SPARC_UNKNOWN_NONE_ELF_RUSTFLAGS="-C target-cpu=leon3" debian_cargo \
+    --target thumbv7em-none-eabihf --target powerpc-unknown-linux-gnu \
+    --target sparc-unknown-none-elf --target riscv64gc-unknown-linux-gnu > "$out/cargo.log" 2>&1; then
+    cat "$out/cargo.log"
+    exit 1
+fi
+for pair in m4f:thumbv7em-none-eabihf ppc:powerpc-unknown-linux-gnu leon3:sparc-unknown-none-elf \
+    riscv64:riscv64gc-unknown-linux-gnu; do
+    mkdir -p "$out/${pair%%:*}"
+    cp "target/cross/${pair#*:}/release/libsunsafepoint.a" "$out/${pair%%:*}/"
+done
+if ! CARGO_TARGET_THUMBV7EM_NONE_EABIHF_RUSTFLAGS="-C target-cpu=cortex-m7 -C target-feature=+fp64" debian_cargo \
+    --target thumbv7em-none-eabihf > "$out/cargo-m7.log" 2>&1; then
+    cat "$out/cargo-m7.log"
+    exit 1
+fi
+mkdir -p "$out/m7"
+cp target/cross/thumbv7em-none-eabihf/release/libsunsafepoint.a "$out/m7/"
+build_done=$SECONDS
+
+# ---- Inputs: the first INPUTS of each branch of the x86-64 benchmarks, drawn on the host ----
+gcc -std=c99 -O2 -Ibenches/c -Iinclude benches/cross/make_inputs.c -lm -o "$out/make_inputs"
+"$out/make_inputs" "$inputs" > "$out/inputs.h"
+
+# ---- Images --------------------------------------------------------------------------------
+cflags=(-std=c99 -O2 -Wall -Wextra -Werror -ffp-contract=off -Iinclude -Ibenches/c -Itests/cross -I"$out"
+    -ffunction-sections -fdata-sections)
+bare=(-fno-unwind-tables -fno-asynchronous-unwind-tables -Wl,--gc-sections -Wl,--no-warn-execstack
+    -Wl,--build-id=none)
+cortex_m=(-mthumb -mfloat-abi=hard tests/cross/cortex_m.c -T tests/cross/cortex_m.ld "${bare[@]}")
+m4f=(-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 "${cortex_m[@]}")
+m7=(-mcpu=cortex-m7 -mfpu=fpv5-d16 "${cortex_m[@]}")
+leon3=(-m32 -mcpu=leon3 -fno-pie -no-pie -static -T tests/cross/leon3.ld tests/cross/leon3.c "${bare[@]}")
+hosted=(-static -Wl,--gc-sections tests/cross/hosted.c)
+# newlib nano's libm (and the libc members it needs) for the port on the Cortex-M; no start files.
+newlib=(--specs=nano.specs -nostartfiles)
+
+# image NAME IMPL COMPILER FLAGS... : links $out/NAME/IMPL.elf (IMPL ours or port) with its map.
+image() {
+    local name=$1 impl=$2 compiler=$3
+    shift 3
+    local extra=()
+    if [ "$impl" = ours ]; then extra=("$out/$name/libsunsafepoint.a"); else extra=(-lm); fi
+    "$compiler" "${cflags[@]}" "-DBENCH_${impl^^}" benches/cross/bench.c "$@" "-Wl,-Map=$out/$name/$impl.map" \
+        -o "$out/$name/$impl.elf" "${extra[@]}" > "$out/$name/$impl.link.txt" 2>&1
+}
+
+# run NAME IMPL NM EMULATOR... : runs the image under EMULATOR with the exec log, counts.
+run() {
+    local name=$1 impl=$2 nm=$3
+    shift 3
+    local log="$out/$name/$impl.log" t=$SECONDS
+    rm -f "$log"
+    timeout 900 "$@" -singlestep -d exec,nochain -D "$log" ${kernel:+-kernel} "$out/$name/$impl.elf" \
+        > "$out/$name/$impl.out" 2> "$out/$name/$impl.err" || true
+    python3 benches/cross/count_instructions.py "$out/$name/$impl.elf" "$nm" "$log" > "$out/$name/$impl.counts"
+    rm -f "$log"
+    if ! grep -q "^checksum .* ok$" "$out/$name/$impl.out" ||
+        [ "$(wc -l < "$out/$name/$impl.counts")" -ne $((5 * inputs)) ]; then
+        echo "FAIL $name $impl: the run did not complete ($(tail -n 1 "$out/$name/$impl.err" 2> /dev/null))"
+        return 1
+    fi
+    echo "  $name $impl: $(($(wc -l < "$out/$name/$impl.counts"))) updates counted [$((SECONDS - t)) s]"
+}
+
+system_arm=(-nographic -monitor none -serial null -semihosting-config enable=on,target=native)
+failed=0
+echo "running the images under QEMU, $inputs inputs per branch"
+
+# Cortex-M4F and Cortex-M7
+for cpu in m4f m7; do
+    if [ $cpu = m4f ]; then flags=("${m4f[@]}"); machine=mps2-an386; else flags=("${m7[@]}"); machine=mps2-an500; fi
+    image $cpu ours arm-none-eabi-gcc "${flags[@]}" -nostdlib || { echo "FAIL $cpu ours: link"; failed=1; }
+    image $cpu port arm-none-eabi-gcc "${flags[@]}" "${newlib[@]}" || { echo "FAIL $cpu port: link"; failed=1; }
+    for impl in ours port; do
+        kernel=1 run $cpu $impl arm-none-eabi-nm qemu-system-arm -M $machine "${system_arm[@]}" || failed=1
+    done
+done
+
+# PowerPC: glibc's libm executes ISA 3.0's mffsl/mffscrn(i), which processors before ISA 3.0
+# execute as mffs and qemu-ppc 7.2 rejects (SIGILL): ppc_mffs.py rewrites them as mffs.
+image ppc ours powerpc-linux-gnu-gcc "${hosted[@]}" || { echo "FAIL ppc ours: link"; failed=1; }
+if image ppc port powerpc-linux-gnu-gcc "${hosted[@]}"; then
+    echo "  ppc port: $(python3 benches/cross/ppc_mffs.py "$out/ppc/port.elf") ISA 3.0 mffs forms rewritten as mffs"
+else
+    echo "FAIL ppc port: link"
+    failed=1
+fi
+for impl in ours port; do kernel="" run ppc $impl powerpc-linux-gnu-nm qemu-ppc || failed=1; done
+
+# LEON3: no C library for 32-bit SPARC here, so no libm: the port is not measurable.
+image leon3 ours sparc64-linux-gnu-gcc "${leon3[@]}" -nostdlib -ffreestanding || { echo "FAIL leon3 ours: link"; failed=1; }
+kernel=1 run leon3 ours sparc64-linux-gnu-nm qemu-system-sparc -M leon3_generic -nographic -monitor none || failed=1
+
+# RISC-V
+image riscv64 ours riscv64-linux-gnu-gcc "${hosted[@]}" || { echo "FAIL riscv64 ours: link"; failed=1; }
+image riscv64 port riscv64-linux-gnu-gcc "${hosted[@]}" || { echo "FAIL riscv64 port: link"; failed=1; }
+for impl in ours port; do kernel="" run riscv64 $impl riscv64-linux-gnu-nm qemu-riscv64 || failed=1; done
+
+# ---- Tables ----------------------------------------------------------------------------------
+for name in m4f m7 ppc leon3 riscv64; do
+    python3 tests/cross/library_text.py "$out/$name/ours.map" "$out/$name/libsunsafepoint.a" > "$out/$name/ours.text" 2>&1 || true
+    if [ -f "$out/$name/port.map" ]; then
+        case $name in m4f | m7) bm=--bare-metal ;; *) bm="" ;; esac
+        python3 benches/cross/port_text.py "$out/$name/port.map" $bm > "$out/$name/port.text" 2>&1 || true
+    fi
+done
+python3 benches/cross/report.py "$out" "$inputs"
+echo "cross benchmark: builds $((build_done - start)) s, total $((SECONDS - start)) s"
+exit $failed
