@@ -98,19 +98,20 @@ image() {
         -o "$out/$name/$impl.elf" "${extra[@]}" > "$out/$name/$impl.link.txt" 2>&1
 }
 
-# run NAME IMPL NM EMULATOR... : runs the image under EMULATOR with the exec log, counts.
+# run NAME IMPL NM EMULATOR... : runs the image under EMULATOR with the exec log (the program's
+# output, on semihosting QEMU's standard error, and QEMU's messages go to IMPL.out), counts.
 run() {
     local name=$1 impl=$2 nm=$3
     shift 3
     local log="$out/$name/$impl.log" t=$SECONDS
     rm -f "$log"
     timeout 900 "$@" -singlestep -d exec,nochain -D "$log" ${kernel:+-kernel} "$out/$name/$impl.elf" \
-        > "$out/$name/$impl.out" 2> "$out/$name/$impl.err" || true
+        > "$out/$name/$impl.out" 2>&1 || true
     python3 benches/cross/count_instructions.py "$out/$name/$impl.elf" "$nm" "$log" > "$out/$name/$impl.counts"
     rm -f "$log"
     if ! grep -q "^checksum .* ok$" "$out/$name/$impl.out" ||
         [ "$(wc -l < "$out/$name/$impl.counts")" -ne $((5 * inputs)) ]; then
-        echo "FAIL $name $impl: the run did not complete ($(tail -n 1 "$out/$name/$impl.err" 2> /dev/null))"
+        echo "FAIL $name $impl: the run did not complete ($(tail -n 1 "$out/$name/$impl.out"))"
         return 1
     fi
     echo "  $name $impl: $(($(wc -l < "$out/$name/$impl.counts"))) updates counted [$((SECONDS - t)) s]"
