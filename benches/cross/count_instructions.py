@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Counts the instructions of each update from a QEMU exec log.
 
-Usage: count_instructions.py ELF NM LOG
+Usage: count_instructions.py ELF NM LOG [PROFILE]
 
 QEMU runs the benchmark with -singlestep -d exec,nochain -D LOG: one translation block per
 instruction, each executed block logged as one line "Trace N: HOST [CS_BASE/PC/FLAGS/CFLAGS]".
@@ -9,11 +9,31 @@ The count of one update is the number of lines from the return of bench_marker_b
 first line after its last instruction) to the entry of bench_marker_end, that line excluded:
 the argument set-up, the call, the update with its callees and the return, and nothing of
 the markers. NM is the target's nm; LOG may be a FIFO (read as it is written). Prints one
-count per line, in the order of the updates.
+count per line, in the order of the updates. With PROFILE, also writes there the counted
+instructions of each branch by function (QEMU names the symbol of each PC), as lines
+"UPDATE_INDEX FUNCTION COUNT" per update, Rust names demangled.
 """
 
+import collections
+import re
 import subprocess
 import sys
+
+
+def demangle(name):
+    """Rust v0 paths as a::b::c (enough for QEMU's symbol names); others unchanged."""
+    match = re.match(r"^_RN[vtNC]*s[0-9a-zA-Z]*_(.*)$", name)
+    if not match:
+        return name
+    rest, parts = match.group(1), []
+    while rest:
+        digits = re.match(r"^(\d+)", rest)
+        if not digits:
+            break
+        size = int(digits.group(1))
+        parts.append(rest[len(digits.group(1)):len(digits.group(1)) + size])
+        rest = rest[len(digits.group(1)) + size:]
+    return "::".join(parts) if parts else name
 
 def symbols(nm, elf):
     found = {}
@@ -26,12 +46,13 @@ def symbols(nm, elf):
     return found
 
 
-def main(elf, nm, log):
+def main(elf, nm, log, profile=None):
     marks = symbols(nm, elf)
     begin_lo, begin_size = marks["bench_marker_begin"]
     end_entry = marks["bench_marker_end"][0]
     begin, end, width = set(), None, None
-    state, count = "out", 0
+    state, count, updates = "out", 0, 0
+    functions = collections.Counter()
     with open(log, "rb") as lines:
         for line in lines:
             # The PC field, compared as text (as fast as Python reads the log).
@@ -52,11 +73,18 @@ def main(elf, nm, log):
                 if pc == end:
                     print(count)
                     state = "out"
+                    updates += 1
                 else:
                     count += 1
+            if state == "counting" and profile:
+                functions[updates, line.rsplit(b"] ", 1)[-1].strip().decode(errors="replace")] += 1
+    if profile:
+        with open(profile, "w") as out:
+            for (update, function), n in sorted(functions.items()):
+                out.write(f"{update} {demangle(function) or '?'} {n}\n")
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 4:
+    if len(sys.argv) not in (4, 5):
         sys.exit(__doc__)
     main(*sys.argv[1:])

@@ -5,10 +5,12 @@ Usage: report.py DIR INPUTS
 
 DIR/NAME/{ours,port}.counts: one instruction count per update, branch by branch in the
 order of bench_inputs.h (INPUTS each); .out: the program's "stack BRANCH BYTES" lines;
-.text: the library_text.py / port_text.py line. Ratios are of medians; the goal of issue 17
+.text: the library_text.py / port_text.py line; .profile: each update's instructions by
+function (count_instructions.py), summed here over all updates. Ratios are of medians; the goal of issue 17
 is ours <= port in every branch, and no sun at most 1.5 x the port.
 """
 
+import collections
 import os
 import statistics
 import sys
@@ -74,6 +76,16 @@ def main(root, inputs):
             if o[0] and p[0]:
                 met = o[0] / p[0] <= LIMIT.get(branch, 1.0)
                 verdicts.append(f"{name}:{branch}:{'met' if met else 'NOT met'}")
+        for impl in ("ours", "port"):
+            functions = collections.Counter()
+            for line in read(os.path.join(directory, f"{impl}.profile")) or []:
+                fields = line.split()
+                if len(fields) == 3:
+                    functions[fields[1]] += int(fields[2])
+            total = sum(functions.values())
+            if total:
+                top = ", ".join(f"{f} {100 * n / total:.0f}%" for f, n in functions.most_common(4))
+                print(f"  {impl}, instructions by function over all updates: {top}")
         for impl in ("ours", "port"):
             text = read(os.path.join(directory, f"{impl}.text"))
             if text and text[0]:

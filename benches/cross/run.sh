@@ -107,7 +107,8 @@ run() {
     rm -f "$log"
     timeout 900 "$@" -singlestep -d exec,nochain -D "$log" ${kernel:+-kernel} "$out/$name/$impl.elf" \
         > "$out/$name/$impl.out" 2>&1 || true
-    python3 benches/cross/count_instructions.py "$out/$name/$impl.elf" "$nm" "$log" > "$out/$name/$impl.counts"
+    python3 benches/cross/count_instructions.py "$out/$name/$impl.elf" "$nm" "$log" "$out/$name/$impl.profile" \
+        > "$out/$name/$impl.counts"
     rm -f "$log"
     if ! grep -q "^checksum .* ok$" "$out/$name/$impl.out" ||
         [ "$(wc -l < "$out/$name/$impl.counts")" -ne $((5 * inputs)) ]; then
