@@ -30,9 +30,11 @@ def demangle(name):
         digits = re.match(r"^(\d+)", rest)
         if not digits:
             break
-        size = int(digits.group(1))
-        parts.append(rest[len(digits.group(1)):len(digits.group(1)) + size])
-        rest = rest[len(digits.group(1)) + size:]
+        size, skip = int(digits.group(1)), len(digits.group(1))
+        if rest[skip:skip + 1] == "_":  # the separator before an identifier that starts with _ or a digit
+            skip += 1
+        parts.append(rest[skip:skip + size])
+        rest = rest[skip + size:]
     return "::".join(parts) if parts else name
 
 def symbols(nm, elf):
