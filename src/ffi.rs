@@ -256,7 +256,9 @@ fn vector_in(v: &[f64; 3]) -> &Vector3<f64> {
 #[inline(always)]
 fn load_vector(v: &[f64; 3]) -> Vector3<f64> {
     // SAFETY: each pointer comes from a reference to an initialised f64.
-    unsafe { Vector3::new(core::ptr::read_volatile(&v[0]), core::ptr::read_volatile(&v[1]), core::ptr::read_volatile(&v[2])) }
+    unsafe {
+        Vector3::new(core::ptr::read_volatile(&v[0]), core::ptr::read_volatile(&v[1]), core::ptr::read_volatile(&v[2]))
+    }
 }
 
 /// The module state in a config, read in place: the config's first fields are a `Module`'s,

@@ -53,8 +53,8 @@ pub mod messages;
 
 pub use api::{SunSafePoint, UpdateOutput};
 pub use config::{SunSafePointConfig, SUNSAFEPOINT_RESET_DONE};
-pub use messages::{AttGuidMsgPayload, IMUSensorBodyMsgPayload, NavAttMsgPayload};
 pub use guidance::{Guidance, Parameters, ResetError, SunHeading, UpdateError};
+pub use messages::{AttGuidMsgPayload, IMUSensorBodyMsgPayload, NavAttMsgPayload};
 /// The vector type of the Rust API, re-exported so that callers need not depend on the
 /// same `nalgebra` release themselves.
 pub use nalgebra::Vector3;

@@ -11,5 +11,5 @@
 #![cfg_attr(not(test), no_std)]
 
 // Links the Rust library in; its `#[no_mangle] extern "C"` functions are the exports.
-extern crate sunsafepoint_core;
 extern crate sunsafepoint_c_runtime;
+extern crate sunsafepoint_core;

@@ -74,12 +74,7 @@ fn trap() -> ! {
 // none. The directives depend on the object format: ELF (Linux, the BSDs, ...), COFF
 // (Windows: no visibility, a DLL exports only what rustc's export list names) and Mach-O
 // (Apple: a leading underscore, `.private_extern` for hidden).
-#[cfg(not(any(
-    feature = "hosted",
-    target_os = "none",
-    windows,
-    target_vendor = "apple"
-)))]
+#[cfg(not(any(feature = "hosted", target_os = "none", windows, target_vendor = "apple")))]
 core::arch::global_asm!(
     ".pushsection .text.rust_eh_personality,\"ax\",%progbits",
     ".globl rust_eh_personality",
