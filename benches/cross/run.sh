@@ -26,49 +26,11 @@ start=$SECONDS
 inputs=${1:-16}
 out=target/cross/bench
 
-packages=(rustc-web cargo-web rust-web-src gcc-arm-none-eabi libnewlib-arm-none-eabi gcc-powerpc-linux-gnu
-    libc6-dev-powerpc-cross gcc-riscv64-linux-gnu libc6-dev-riscv64-cross gcc-sparc64-linux-gnu qemu-user
-    qemu-system-arm qemu-system-sparc)
-missing=()
-for package in "${packages[@]}"; do
-    dpkg-query -W -f='${Status}' "$package" 2> /dev/null | grep -q "install ok installed" || missing+=("$package")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-    echo "installing ${missing[*]}"
-    sudo_if_needed=""
-    if [ "$(id -u)" -ne 0 ]; then sudo_if_needed="sudo"; fi
-    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get update -qq
-    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null
-fi
-
-# ---- Libraries (as tests/cross/run.sh builds them) -----------------------------------------
-debian_cargo() {
-    env -u RUSTFLAGS -u CARGO_ENCODED_RUSTFLAGS PATH="/usr/bin:$PATH" RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 \
-        CARGO_TARGET_POWERPC_UNKNOWN_LINUX_GNU_LINKER=powerpc-linux-gnu-gcc \
-        CARGO_TARGET_RISCV64GC_UNKNOWN_LINUX_GNU_LINKER=riscv64-linux-gnu-gcc \
-        /usr/bin/cargo build --release --locked --quiet -p sunsafepoint-capi -Zbuild-std=core \
-        --target-dir target/cross "$@"
-}
-mkdir -p "$out"
-echo "building the cross libraries ($(/usr/bin/rustc --version))"
-if ! CARGO_TARGET_SPARC_UNKNOWN_NONE_ELF_RUSTFLAGS="-C target-cpu=leon3" debian_cargo \
-    --target thumbv7em-none-eabihf --target powerpc-unknown-linux-gnu \
-    --target sparc-unknown-none-elf --target riscv64gc-unknown-linux-gnu > "$out/cargo.log" 2>&1; then
-    cat "$out/cargo.log"
-    exit 1
-fi
-for pair in m4f:thumbv7em-none-eabihf ppc:powerpc-unknown-linux-gnu leon3:sparc-unknown-none-elf \
-    riscv64:riscv64gc-unknown-linux-gnu; do
-    mkdir -p "$out/${pair%%:*}"
-    cp "target/cross/${pair#*:}/release/libsunsafepoint.a" "$out/${pair%%:*}/"
-done
-if ! CARGO_TARGET_THUMBV7EM_NONE_EABIHF_RUSTFLAGS="-C target-cpu=cortex-m7 -C target-feature=+fp64" debian_cargo \
-    --target thumbv7em-none-eabihf > "$out/cargo-m7.log" 2>&1; then
-    cat "$out/cargo-m7.log"
-    exit 1
-fi
-mkdir -p "$out/m7"
-cp target/cross/thumbv7em-none-eabihf/release/libsunsafepoint.a "$out/m7/"
+# ---- Libraries (as tests/cross/run.sh builds them); the port needs newlib's libm ----------
+source tests/cross/debian_rust.sh
+install_missing "${CROSS_PACKAGES[@]}" libnewlib-arm-none-eabi
+build_cross_libraries "$out"
+build_m7_library "$out"
 build_done=$SECONDS
 
 # ---- Inputs: the first INPUTS of each branch of the x86-64 benchmarks, drawn on the host ----

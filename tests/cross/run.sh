@@ -25,66 +25,21 @@ out=target/cross/test
 lock_before=$(git hash-object Cargo.lock 2> /dev/null || true)
 status_before=$(git status --porcelain 2> /dev/null || true)
 
-# ---- Packages -----------------------------------------------------------------------------
-# The static PowerPC and RISC-V programs need the cross C libraries (libc6-dev-*-cross, only
-# recommended by the compilers); the bare-metal programs need no newlib, and qemu-user runs
-# the RISC-V program, so neither libnewlib-arm-none-eabi nor qemu-system-misc is installed.
-packages=(rustc-web cargo-web rust-web-src gcc-arm-none-eabi gcc-powerpc-linux-gnu libc6-dev-powerpc-cross
-    gcc-riscv64-linux-gnu libc6-dev-riscv64-cross gcc-sparc64-linux-gnu qemu-user qemu-system-arm qemu-system-sparc)
-missing=()
-for package in "${packages[@]}"; do
-    dpkg-query -W -f='${Status}' "$package" 2> /dev/null | grep -q "install ok installed" || missing+=("$package")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-    echo "installing ${missing[*]}"
-    sudo_if_needed=""
-    if [ "$(id -u)" -ne 0 ]; then sudo_if_needed="sudo"; fi
-    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get update -qq
-    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null
-fi
-
-# ---- Libraries ----------------------------------------------------------------------------
-# Debian's cargo and rustc (behind rustup's on PATH), one target directory for every
-# cross build; per-target flags through CARGO_TARGET_<TRIPLE>_RUSTFLAGS in the caller's
-# environment (RUSTFLAGS would override them).
-debian_cargo() {
-    env -u RUSTFLAGS -u CARGO_ENCODED_RUSTFLAGS PATH="/usr/bin:$PATH" RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 \
-        CARGO_TARGET_POWERPC_UNKNOWN_LINUX_GNU_LINKER=powerpc-linux-gnu-gcc \
-        CARGO_TARGET_RISCV64GC_UNKNOWN_LINUX_GNU_LINKER=riscv64-linux-gnu-gcc \
-        /usr/bin/cargo build --release --locked --quiet -p sunsafepoint-capi -Zbuild-std=core \
-        --target-dir target/cross "$@"
-}
-mkdir -p "$out"
-echo "building the cross libraries ($(/usr/bin/rustc --version))"
-# Bare-metal targets have no dynamic linking: rustc drops the cdylib there, with a warning.
-if ! CARGO_TARGET_SPARC_UNKNOWN_NONE_ELF_RUSTFLAGS="-C target-cpu=leon3" debian_cargo \
-    --target thumbv7em-none-eabihf --target powerpc-unknown-linux-gnu \
-    --target sparc-unknown-none-elf --target riscv64gc-unknown-linux-gnu > "$out/cargo.log" 2>&1; then
-    cat "$out/cargo.log"
-    echo "FAIL: the cross builds failed"
-    exit 1
-fi
-for pair in m4f:thumbv7em-none-eabihf ppc:powerpc-unknown-linux-gnu leon3:sparc-unknown-none-elf \
-    riscv64:riscv64gc-unknown-linux-gnu; do
-    mkdir -p "$out/${pair%%:*}"
-    cp "target/cross/${pair#*:}/release/libsunsafepoint.a" "$out/${pair%%:*}/"
-done
+# ---- Packages and libraries ---------------------------------------------------------------
+# The bare-metal programs need no newlib, and qemu-user runs the RISC-V program, so neither
+# libnewlib-arm-none-eabi nor qemu-system-misc is installed.
+source tests/cross/debian_rust.sh
+install_missing "${CROSS_PACKAGES[@]}"
+build_cross_libraries "$out"
 # The host library (for the expected values) builds alongside the Cortex-M7 build, which is
 # mostly one compiler process at a time (core), so the two share the two cores well.
 echo "building the host library (cargo build --release -p sunsafepoint-capi) and the Cortex-M7 library"
 cargo build --release --locked --quiet -p sunsafepoint-capi > "$out/cargo-host.log" 2>&1 &
 host_build=$!
-# The Cortex-M7 build has the M4F's triple and output path: its archive is copied at once.
-# (rustc warns that fp64 is not a known feature of the target, and passes it to LLVM.)
-if ! CARGO_TARGET_THUMBV7EM_NONE_EABIHF_RUSTFLAGS="-C target-cpu=cortex-m7 -C target-feature=+fp64" debian_cargo \
-    --target thumbv7em-none-eabihf > "$out/cargo-m7.log" 2>&1; then
-    cat "$out/cargo-m7.log"
-    echo "FAIL: the Cortex-M7 build failed"
+if ! build_m7_library "$out"; then
     wait "$host_build" || true
     exit 1
 fi
-mkdir -p "$out/m7"
-cp target/cross/thumbv7em-none-eabihf/release/libsunsafepoint.a "$out/m7/"
 if ! wait "$host_build"; then
     cat "$out/cargo-host.log"
     echo "FAIL: the host build failed"

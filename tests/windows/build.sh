@@ -28,18 +28,8 @@ release=target/windows/$triple/release
 dist=target/windows/dist
 
 # ---- Packages -----------------------------------------------------------------------------
-packages=(rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64)
-missing=()
-for package in "${packages[@]}"; do
-    dpkg-query -W -f='${Status}' "$package" 2> /dev/null | grep -q "install ok installed" || missing+=("$package")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-    echo "installing ${missing[*]}"
-    sudo_if_needed=""
-    if [ "$(id -u)" -ne 0 ]; then sudo_if_needed="sudo"; fi
-    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get update -qq
-    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null
-fi
+source tests/cross/debian_rust.sh
+install_missing rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64
 
 # ---- The library --------------------------------------------------------------------------
 # Debian's cargo and rustc (rustup's come first on PATH). The same command by hand:
@@ -47,10 +37,7 @@ fi
 #     /usr/bin/cargo build --release -p sunsafepoint-capi --target x86_64-pc-windows-gnu -Zbuild-std=core
 echo "building the Windows library ($(/usr/bin/rustc --version), $triple)"
 mkdir -p target/windows
-if ! env -u RUSTFLAGS -u CARGO_ENCODED_RUSTFLAGS PATH="/usr/bin:$PATH" RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 \
-    CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc \
-    /usr/bin/cargo build --release --locked --quiet -p sunsafepoint-capi -Zbuild-std=core \
-    --target "$triple" --target-dir target/windows > target/windows/cargo.log 2>&1; then
+if ! debian_cargo --target "$triple" --target-dir target/windows > target/windows/cargo.log 2>&1; then
     cat target/windows/cargo.log
     echo "FAIL: the Windows build failed"
     exit 1

@@ -39,13 +39,8 @@ fail() {
 }
 
 # ---- Packages (the build's own in build.sh) ------------------------------------------------
-if ! dpkg-query -W -f='${Status}' wine64 2> /dev/null | grep -q "install ok installed"; then
-    echo "installing wine64"
-    sudo_if_needed=""
-    if [ "$(id -u)" -ne 0 ]; then sudo_if_needed="sudo"; fi
-    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get update -qq
-    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends wine64 > /dev/null
-fi
+source tests/cross/debian_rust.sh
+install_missing wine64
 wine=$(command -v wine64 || echo /usr/lib/wine/wine64)
 wineserver=$(command -v wineserver || echo /usr/lib/wine/wineserver)
 
