@@ -21,7 +21,8 @@ set(SUNSAFEPOINT_SONAME "libsunsafepoint.so.${PROJECT_VERSION_MAJOR}")
 set(SUNSAFEPOINT_SHARED_LIB "${SUNSAFEPOINT_LIB_DIR}/libsunsafepoint.so.${PROJECT_VERSION}")
 set(SUNSAFEPOINT_INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/include")
 file(GLOB_RECURSE _sunsafepoint_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.rs"
-     "${CMAKE_CURRENT_SOURCE_DIR}/capi/src/*.rs" "${CMAKE_CURRENT_SOURCE_DIR}/capi/runtime/src/*.rs")
+     "${CMAKE_CURRENT_SOURCE_DIR}/capi/src/*.rs" "${CMAKE_CURRENT_SOURCE_DIR}/capi/ffi/src/*.rs"
+     "${CMAKE_CURRENT_SOURCE_DIR}/capi/runtime/src/*.rs")
 
 add_custom_command(
   OUTPUT "${SUNSAFEPOINT_STATIC_LIB}" "${SUNSAFEPOINT_SHARED_LIB}"
@@ -35,7 +36,7 @@ add_custom_command(
   COMMAND "${CMAKE_COMMAND}" -E create_symlink "${SUNSAFEPOINT_SONAME}" "${SUNSAFEPOINT_LIB_DIR}/libsunsafepoint.so"
   DEPENDS ${_sunsafepoint_sources} "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.lock"
           "${CMAKE_CURRENT_SOURCE_DIR}/capi/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/capi/build.rs"
-          "${CMAKE_CURRENT_SOURCE_DIR}/capi/runtime/Cargo.toml"
+          "${CMAKE_CURRENT_SOURCE_DIR}/capi/ffi/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/capi/runtime/Cargo.toml"
   COMMENT "Building the sunsafepoint Rust library with cargo"
   USES_TERMINAL)
 add_custom_target(sunsafepoint_cargo_build ALL

@@ -48,7 +48,7 @@ step "Line coverage of src/ by the Rust tests (cargo-tarpaulin, LLVM engine; 100
 if ! cargo tarpaulin --version 2> /dev/null | grep -q '0\.37\.5'; then
     cargo install --locked cargo-tarpaulin --version 0.37.5
 fi
-# tests/c_abi.rs runs C programs in processes of their own, which add no coverage here.
+# capi/ffi/tests/c_abi.rs runs C programs in processes of their own, which add no coverage here.
 cargo tarpaulin --locked --engine llvm --skip-clean --target-dir target/tarpaulin \
     --include-files 'src/*' --out Stdout --out Json --output-dir target/tarpaulin --fail-under 100 \
     -- --skip memo_checks_pass_when_called_from_c

@@ -7,7 +7,7 @@
  * non-finite body rate too, the rate's refusal wins and nothing is written. Run with "imu"
  * or "nav" to choose the update entry point; under SUNSAFEPOINT_SANITIZE, AddressSanitizer
  * and UndefinedBehaviorSanitizer watch every call. Built against the debug library by
- * `cargo test` (tests/c_abi.rs) and the release library by CTest: a misaligned pointer
+ * `cargo test` (capi/ffi/tests/c_abi.rs) and the release library by CTest: a misaligned pointer
  * returns its status promptly in both.
  * Verifies: SSP-RST-2, SSP-RST-3, SSP-RST-4, SSP-POL-1, SSP-POL-2, SSP-POL-3, SSP-POL-4, SSP-ABI-5, SSP-ABI-11, SSP-SM-1, SSP-SM-2
  */

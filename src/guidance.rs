@@ -44,10 +44,7 @@ pub const MIN_COMMANDED_AXIS_NORM: f64 = 0.1;
 const EHAT180_MIN_CROSS_NORM: f64 = 0.1;
 
 /// The parameters a user sets (memo §7.2). All zero except the axis are Basilisk's defaults.
-// repr(C): the C config begins with these fields in this order, and the C layer reads a
-// reset config in place as a `Module` (see `ffi::module_in`).
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[repr(C)]
 pub struct Parameters {
     /// [-] Commanded body axis ŝc to align with the sun heading; need not be normalised.
     pub sHatBdyCmd: Vector3<f64>,
@@ -62,11 +59,10 @@ pub struct Parameters {
 }
 
 /// What [`reset`] derives from valid [`Parameters`]: the module's state between updates.
-/// Only [`reset`] makes one (the C layer reads one in place from a config that reset left,
-/// whose later edits [`update`] checks where it uses them), so [`update`]'s guarantees cannot be
-/// bypassed from safe Rust.
+/// Made by [`reset`], or by [`Module::from_reset_state`] from the state a reset left in
+/// storage the caller owns (a C config), which checks what [`update`] does not check
+/// itself; so [`update`]'s guarantees cannot be bypassed from safe Rust.
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[repr(C)]
 pub struct Module {
     pub(crate) parameters: Parameters,
     pub(crate) eHat180_B: Vector3<f64>,
@@ -83,15 +79,24 @@ impl Module {
         self.eHat180_B
     }
 
-    /// Checks the state a successful reset left in a C config, which may have been edited
-    /// in place since. The thresholds are checked here; the axes where an update uses them
-    /// ([`update`] refuses with [`UpdateError::CommandedAxis`]), and the rates through the
-    /// finiteness of the guidance. So an edit cannot make an update succeed with a
-    /// non-finite value or |σ| > 1.
+    /// The module state from what a successful [`reset`] returned and the caller stored
+    /// (the C config keeps it between calls): `parameters` with the unit `sHatBdyCmd`, and
+    /// `eHat180_B`. The tuning parameters may have been edited since (docs/input-policy.md,
+    /// "Editing parameters"), so only what is cheap and needed is checked, each where it
+    /// is cheapest:
+    /// - here, the thresholds `minUnitMag` and `smallAngle`: non-negative and finite, else
+    ///   [`ResetError::Parameter`];
+    /// - by [`update`], the rates `omega_RN_B` and `sunAxisSpinRate`, through the finiteness
+    ///   of the guidance ([`UpdateError::Output`]), and the axes where it uses them:
+    ///   `sHatBdyCmd` still a unit vector whenever the sun heading is used, `eHat180_B` still
+    ///   a unit vector perpendicular to it where the 180° axis is used
+    ///   ([`UpdateError::CommandedAxis`]).
+    ///
+    /// So no stored state can make an update succeed with a non-finite value or |σ| > 1.
     #[inline(always)]
-    pub(crate) fn check_reset_state(&self) -> Result<(), ResetError> {
-        if valid_threshold(self.parameters.minUnitMag) & valid_threshold(self.parameters.smallAngle) {
-            Ok(())
+    pub fn from_reset_state(parameters: Parameters, eHat180_B: Vector3<f64>) -> Result<Module, ResetError> {
+        if valid_threshold(parameters.minUnitMag) & valid_threshold(parameters.smallAngle) {
+            Ok(Module { parameters, eHat180_B })
         } else {
             Err(ResetError::Parameter)
         }
@@ -137,7 +142,6 @@ pub struct Guidance {
 
 /// What an update made of the sun heading: which branch of the memo its guidance is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[repr(u8)]
 pub enum SunHeading {
     /// The heading was used: its norm exceeds `minUnitMag` (§1.2.1, §1.2.3).
     Used,
@@ -226,35 +230,6 @@ fn eigen_axis_180(sHatBdyCmd: &Vector3<f64>) -> Vector3<f64> {
 /// One guidance update (memo §1.2): `sun` is the sun heading `s`, `omega_BN_B` the body rate.
 #[inline(always)]
 pub fn update(module: &Module, sun: &Vector3<f64>, omega_BN_B: &Vector3<f64>) -> Result<Update, UpdateError> {
-    evaluate(module, sun, omega_BN_B).map(|e| Update {
-        guidance: e.guidance,
-        sun: e.sun,
-        sunAngleErr: e.sun.is_used().then_some(e.sunAngleErr),
-        sunMnvrVec: e.axis_defined.then_some(e.sunMnvrVec),
-    })
-}
-
-/// [`update`]'s result with flags in place of options, as the C layer stores it: a plain
-/// aggregate, which the compiler keeps in registers across the branches that build it.
-/// The flags come first (`repr(C)`), so that the error's tag, which `Result` puts in a
-/// flag's unused values, shares no bytes with a double (else those go through memory).
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[repr(C)]
-pub(crate) struct Evaluation {
-    /// Whether the sun heading was used, and if not, why (§1.2.2).
-    pub(crate) sun: SunHeading,
-    /// A rotation was commanded, or s was exactly ŝc (ê = 0).
-    pub(crate) axis_defined: bool,
-    pub(crate) guidance: Guidance,
-    /// [rad] Φ, where the sun heading was used.
-    pub(crate) sunAngleErr: f64,
-    /// [-] ê, where `axis_defined`.
-    pub(crate) sunMnvrVec: Vector3<f64>,
-}
-
-/// [`update`], with its result as an [`Evaluation`].
-#[inline(always)]
-pub(crate) fn evaluate(module: &Module, sun: &Vector3<f64>, omega_BN_B: &Vector3<f64>) -> Result<Evaluation, UpdateError> {
     let p = &module.parameters;
     // A heading of ordinary size is used as given. |s|² in that range also proves every
     // component finite (a NaN or infinite one makes it NaN or infinite), so the usual case
@@ -282,20 +257,18 @@ pub(crate) fn evaluate(module: &Module, sun: &Vector3<f64>, omega_BN_B: &Vector3
             // a correctly rounded quotient, are at most 1, so ω_R/N is finite for any finite θ̇);
             // zero, without a division, in the default case of no spin.
             let omega_RN_B = if p.sunAxisSpinRate == 0.0 { Vector3::zeros() } else { (s / n) * p.sunAxisSpinRate };
-            Evaluation {
+            Update {
                 guidance: rate_errors(attitude.sigma_BR, omega_BN_B, omega_RN_B),
-                sunAngleErr: attitude.phi,
-                sunMnvrVec: attitude.eHat,
                 sun: SunHeading::Used,
-                axis_defined: attitude.axis_defined,
+                sunAngleErr: Some(attitude.phi),
+                sunMnvrVec: attitude.sunMnvrVec,
             }
         }
-        heading => Evaluation {
+        heading => Update {
             guidance: rate_errors(Vector3::zeros(), omega_BN_B, p.omega_RN_B),
-            sunAngleErr: 0.0,
-            sunMnvrVec: Vector3::zeros(),
             sun: if heading.is_some() { SunHeading::BelowMinUnitMag } else { SunHeading::NotFinite },
-            axis_defined: false,
+            sunAngleErr: None,
+            sunMnvrVec: None,
         },
     };
     // σ, Φ and ê are finite by construction (a checked unit axis times tan(Φ/4) ≤ 1). A
@@ -339,18 +312,16 @@ fn rate_errors(sigma_BR: Vector3<f64>, omega_BN_B: &Vector3<f64>, omega_RN_B: Ve
     }
 }
 
-/// What eqs. (1)-(3) give (the names of the telemetry in brackets). The flag comes first
-/// (`repr(C)`), as in `Evaluation`.
-#[repr(C)]
+/// What eqs. (1)-(3) give (the names of the telemetry in brackets).
 struct AttitudeError {
-    /// A rotation is commanded, or s is exactly ŝc: ê is defined (§1.2.3).
-    axis_defined: bool,
     /// σ_B/R.
     sigma_BR: Vector3<f64>,
     /// Φ (`sunAngleErr`).
     phi: f64,
-    /// The eigen-axis ê (`sunMnvrVec`), where `axis_defined`; zero where s is exactly ŝc.
-    eHat: Vector3<f64>,
+    /// The eigen-axis ê (`sunMnvrVec`) where a rotation is commanded, zero where s is
+    /// exactly ŝc (no axis exists); `None` where s is within `smallAngle` of ŝc (§1.2.3: no
+    /// correction is commanded, and the telemetry keeps its previous axis).
+    sunMnvrVec: Option<Vector3<f64>>,
 }
 
 /// Eqs. (1)-(3) with the collinear cases of §1.2.3, for a sun heading `s` of norm `n`,
@@ -391,7 +362,7 @@ fn attitude_error(
 
     if phi < p.smallAngle {
         // §1.2.3, s ≈ ŝc: pointing is good enough, no correction.
-        return Ok(AttitudeError { axis_defined: false, sigma_BR: Vector3::zeros(), phi, eHat: Vector3::zeros() });
+        return Ok(AttitudeError { sigma_BR: Vector3::zeros(), phi, sunMnvrVec: None });
     }
     // tan(Φ/4) ≤ 1 on [0, π]; the clamp only removes rounding.
     let t = (t_numerator / (t_denominator + sqrt(2.0 * n * q))).min(1.0);
@@ -403,7 +374,7 @@ fn attitude_error(
     } else if d >= 0.0 {
         if w == 0.0 {
             // s × ŝc is zero (s along ŝc to rounding): Φ = 0 and no axis is defined; σ = 0.
-            return Ok(AttitudeError { axis_defined: true, sigma_BR: Vector3::zeros(), phi, eHat: Vector3::zeros() });
+            return Ok(AttitudeError { sigma_BR: Vector3::zeros(), phi, sunMnvrVec: Some(Vector3::zeros()) });
         }
         rotation_axis(s, c, n)
     } else {
@@ -418,7 +389,7 @@ fn attitude_error(
     let sigma = eHat * t; // eq. (3)
     // For d ≥ 0, Φ ≤ π/2 and |σ| ≤ tan(π/8): only the d < 0 side can round past 1.
     let sigma_BR = if d < 0.0 { onto_principal_set(sigma) } else { sigma };
-    Ok(AttitudeError { axis_defined: true, sigma_BR, phi, eHat })
+    Ok(AttitudeError { sigma_BR, phi, sunMnvrVec: Some(eHat) })
 }
 
 /// Eq. (1), ê = s × ŝc / |s × ŝc|, for s not within `NEAR_OPPOSITION` of −ŝc nor exactly
@@ -647,13 +618,10 @@ fn largest_magnitude(v: &Vector3<f64>) -> f64 {
     larger(larger(v.x.abs(), v.y.abs()), v.z.abs())
 }
 
-/// True when no component of the vectors is NaN or infinite: x − x is 0 for finite x and
-/// NaN otherwise, so one comparison checks them all.
+/// True when no component of the vectors is NaN or infinite.
 #[inline(always)]
-#[allow(clippy::eq_op)]
 fn all_finite(vectors: &[&Vector3<f64>]) -> bool {
-    let zero_if_finite = |v: &&Vector3<f64>| (v.x - v.x) + (v.y - v.y) + (v.z - v.z);
-    vectors.iter().map(zero_if_finite).reduce(|a, b| a + b) == Some(0.0)
+    vectors.iter().all(|v| v.x.is_finite() & v.y.is_finite() & v.z.is_finite())
 }
 
 #[cfg(test)]

@@ -9,11 +9,16 @@
 //! Without a usable sun heading (too short, or with a NaN or infinite component) it commands
 //! a body-fixed search rate instead.
 //!
-//! - [`guidance`]: the memo's equations, safe Rust over `nalgebra::Vector3`.
-//! - [`messages`], [`config`]: Basilisk's payload structs and the module config, `#[repr(C)]`.
+//! This crate is pure, safe Rust (`no_std`, no `unsafe`, no C types):
+//! - [`guidance`]: the memo's equations, safe Rust over `nalgebra::Vector3`, and the input
+//!   policy (docs/input-policy.md).
 //! - [`SunSafePoint`]: the safe Rust API over the same core.
-//! - [`ffi`]: `SunSafePoint_reset`, `SunSafePoint_update`, `SunSafePoint_updateNav`,
-//!   `SunSafePoint_statusName`, `SunSafePoint_version`.
+//!
+//! The C ABI (`SunSafePoint_reset`, `SunSafePoint_update`, `SunSafePoint_updateNav`,
+//! `SunSafePoint_statusName`, `SunSafePoint_version`), Basilisk's message payloads, the
+//! `SunSafePointConfig` struct and the header `include/sunsafepoint.h` belong to the C
+//! crate in `capi/` (docs/source-layout.md), which builds `libsunsafepoint.a` and
+//! `libsunsafepoint.so` over this one.
 //!
 //! ## From C
 //! ```c
@@ -45,15 +50,12 @@
 // No std, no alloc: the library needs only `core` (its unit tests use std).
 #![cfg_attr(not(test), no_std)]
 
+#![forbid(unsafe_code)]
+
 pub mod api;
-pub mod config;
-pub mod ffi;
 pub mod guidance;
-pub mod messages;
 
 pub use api::{SunSafePoint, UpdateOutput};
-pub use config::{SunSafePointConfig, SUNSAFEPOINT_RESET_DONE};
-pub use messages::{AttGuidMsgPayload, IMUSensorBodyMsgPayload, NavAttMsgPayload};
 pub use guidance::{Guidance, Parameters, ResetError, SunHeading, UpdateError};
 /// The vector type of the Rust API, re-exported so that callers need not depend on the
 /// same `nalgebra` release themselves.

@@ -8,6 +8,10 @@
 
 #![allow(non_snake_case)]
 
+/// The core crate, as the helpers shared with capi/ffi/tests name it.
+mod core_crate {
+    pub use sunsafepoint::guidance;
+}
 mod common;
 
 use common::*;

@@ -5,7 +5,7 @@ Usage: trace_requirements.py [SOURCE_DIR [BUILD_DIR]]
 
 The requirements are the rows `| SSP-<AREA>-<n> | text | tests |` of docs/requirements.md,
 the tests column naming test identifiers in backticks. The tests are found, not listed:
-- Rust: every `#[test]` function (proptest cases included) in tests/, src/ and examples/, as
+- Rust: every `#[test]` function (proptest cases included) in tests/, src/, examples/ and capi/, as
   `path/to/file.rs::name`;
 - pytest: every `test*` function and `Test*` class method in `test_*.py` and `*_test.py`
   files under tests/ and basilisk/tests/, as `path/to/test_file.py::name`;
@@ -69,7 +69,7 @@ def cited_ids(lines):
 def rust_tests(root):
     """Test identifier -> cited IDs (None: no `Verifies:` line), for every Rust #[test]."""
     tests = {}
-    files = sorted(p for d in ("tests", "src", "examples") if (root / d).is_dir() for p in (root / d).rglob("*.rs"))
+    files = sorted(p for d in ("tests", "src", "examples", "capi") if (root / d).is_dir() for p in (root / d).rglob("*.rs"))
     for path in files:
         lines = path.read_text(encoding="utf-8").splitlines()
         for i, line in enumerate(lines):

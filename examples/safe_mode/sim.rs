@@ -1,14 +1,14 @@
 //! The closed-loop safe-mode scenario: a rigid spacecraft, its sun sensor and rate gyro, the
 //! sunsafepoint module called through its C ABI, and an MRP feedback law on its output.
 //!
-//! Shared by the `safe_mode` example and `tests/safe_mode.rs`, so the test checks the very
+//! Shared by the `safe_mode` example and `examples/safe_mode/tests/safe_mode.rs`, so the test checks the very
 //! simulation the example plots.
 
 #![allow(non_snake_case)]
 
 use nalgebra::{Matrix3, Vector3};
-use sunsafepoint::ffi::{SunSafePoint_reset, SunSafePoint_updateNav, SUNSAFEPOINT_STATUS_OK};
-use sunsafepoint::{AttGuidMsgPayload, NavAttMsgPayload, SunSafePointConfig};
+use sunsafepoint_ffi::ffi::{SunSafePoint_reset, SunSafePoint_updateNav, SUNSAFEPOINT_STATUS_OK};
+use sunsafepoint_ffi::{AttGuidMsgPayload, NavAttMsgPayload, SunSafePointConfig};
 
 /// Everything that defines one run. `Default` is the scenario docs/safe-mode.md describes.
 #[derive(Debug, Clone, PartialEq)]

@@ -16,10 +16,10 @@ use nalgebra::Vector3;
 use std::ptr;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Once;
-use sunsafepoint::ffi::*;
-use sunsafepoint::{
-    AttGuidMsgPayload, IMUSensorBodyMsgPayload, NavAttMsgPayload, Parameters, SunHeading, SunSafePoint,
-    SunSafePointConfig, UpdateError, SUNSAFEPOINT_RESET_DONE,
+use sunsafepoint::{Parameters, SunHeading, SunSafePoint, UpdateError};
+use sunsafepoint_ffi::ffi::*;
+use sunsafepoint_ffi::{
+    AttGuidMsgPayload, IMUSensorBodyMsgPayload, NavAttMsgPayload, SunSafePointConfig, SUNSAFEPOINT_RESET_DONE,
 };
 
 /// Values at the policy's edges, reachable with two bytes instead of eight.

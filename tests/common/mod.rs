@@ -12,7 +12,9 @@ use proptest::test_runner::{Config, RngSeed, TestCaseError, TestRunner};
 use std::cell::RefCell;
 use std::collections::BTreeMap;
 use std::io::Write;
-use sunsafepoint::guidance::{Parameters, ResetError};
+// The core crate, as the including test names it (`sunsafepoint` in tests/policy_core.rs,
+// `sunsafepoint_core` in capi/tests/policy_c_abi.rs).
+use crate::core_crate::guidance::{Parameters, ResetError};
 
 /// Unit roundoff of `f64`.
 pub const U: f64 = f64::EPSILON / 2.0;

@@ -4,11 +4,11 @@
 
 #![allow(non_snake_case)]
 
-#[path = "../examples/safe_mode/figure.rs"]
+#[path = "../figure.rs"]
 mod figure;
-#[path = "../examples/safe_mode/plot.rs"]
+#[path = "../plot.rs"]
 mod plot;
-#[path = "../examples/safe_mode/sim.rs"]
+#[path = "../sim.rs"]
 mod sim;
 
 use nalgebra::{Matrix3, Vector3};

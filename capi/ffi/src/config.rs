@@ -1,10 +1,11 @@
 //! `SunSafePointConfig`: the C-visible module configuration and state, and its conversion
-//! to and from the core's [`Parameters`] and [`Module`].
+//! to the core's [`Parameters`].
 
 #![allow(non_snake_case)]
 
-use crate::guidance::{Evaluation, Module, Parameters};
-use nalgebra::Vector3;
+use crate::messages::AttGuidMsgPayload;
+use sunsafepoint_core::guidance::{Guidance, Parameters};
+use sunsafepoint_core::Vector3;
 
 /// Value of `SunSafePointConfig::resetState` after a successful `SunSafePoint_reset`.
 /// Any other value (zero after `= {0}`, or what a failed reset leaves) means "not reset".
@@ -44,7 +45,7 @@ pub struct SunSafePointConfig {
 
 impl SunSafePointConfig {
     /// The user-set parameters as the core sees them.
-    pub(crate) fn parameters(&self) -> Parameters {
+    pub fn parameters(&self) -> Parameters {
         Parameters {
             sHatBdyCmd: Vector3::from(self.sHatBdyCmd),
             minUnitMag: self.minUnitMag,
@@ -53,21 +54,15 @@ impl SunSafePointConfig {
             sunAxisSpinRate: self.sunAxisSpinRate,
         }
     }
+}
 
-    /// Stores what a successful reset derived.
-    pub(crate) fn store_reset(&mut self, module: &Module) {
-        self.sHatBdyCmd = module.parameters.sHatBdyCmd.into();
-        self.eHat180_B = module.eHat180_B.into();
-        self.resetState = SUNSAFEPOINT_RESET_DONE;
-    }
-
-    /// Stores the telemetry an update defined; the rest keeps its previous value.
-    pub(crate) fn store_telemetry(&mut self, update: &Evaluation) {
-        if update.sun.is_used() {
-            self.sunAngleErr = update.sunAngleErr;
-        }
-        if update.axis_defined {
-            self.sunMnvrVec = to_array(&update.sunMnvrVec);
+impl From<&Guidance> for AttGuidMsgPayload {
+    fn from(g: &Guidance) -> Self {
+        AttGuidMsgPayload {
+            sigma_BR: to_array(&g.sigma_BR),
+            omega_BR_B: to_array(&g.omega_BR_B),
+            omega_RN_B: to_array(&g.omega_RN_B),
+            domega_RN_B: to_array(&g.domega_RN_B),
         }
     }
 }

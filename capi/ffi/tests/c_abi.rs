@@ -23,7 +23,7 @@ fn static_library(root: &Path) -> PathBuf {
 /// Verifies: SSP-EQ-1, SSP-EQ-2, SSP-EQ-3, SSP-EQ-4, SSP-EQ-5, SSP-EQ-6, SSP-EQ-7, SSP-EQ-8, SSP-EQ-9, SSP-BR-1, SSP-BR-2, SSP-BR-3, SSP-BR-4, SSP-ABI-5, SSP-ABI-11, SSP-ACC-1
 #[test]
 fn memo_checks_pass_when_called_from_c() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let root = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
     let library = static_library(root);
     let out_dir = root.join("target/c-abi-tests/bin");
     std::fs::create_dir_all(&out_dir).unwrap();

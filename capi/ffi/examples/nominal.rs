@@ -1,8 +1,8 @@
 //! The memo's nominal case (§5) through the C ABI, as a C caller would make it: prints the
 //! guidance message for ŝc = b3, s = b1 and ω_B/N = (0.01, 0.50, -0.20) rad/s.
 
-use sunsafepoint::ffi::{SunSafePoint_reset, SunSafePoint_update, SUNSAFEPOINT_STATUS_OK};
-use sunsafepoint::{AttGuidMsgPayload, IMUSensorBodyMsgPayload, NavAttMsgPayload, SunSafePointConfig};
+use sunsafepoint_ffi::ffi::{SunSafePoint_reset, SunSafePoint_update, SUNSAFEPOINT_STATUS_OK};
+use sunsafepoint_ffi::{AttGuidMsgPayload, IMUSensorBodyMsgPayload, NavAttMsgPayload, SunSafePointConfig};
 
 fn main() {
     let mut config = SunSafePointConfig {

@@ -11,6 +11,11 @@
 
 #![allow(non_snake_case)]
 
+/// The core crate, as the property helpers shared with tests/policy_core.rs name it.
+mod core_crate {
+    pub use sunsafepoint_core::guidance;
+}
+#[path = "../../../tests/common/mod.rs"]
 mod common;
 
 use common::*;
@@ -18,9 +23,9 @@ use nalgebra::Vector3;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 use std::ptr;
-use sunsafepoint::ffi::*;
-use sunsafepoint::guidance::{self, Module, ResetError, SunHeading, UpdateError};
-use sunsafepoint::{
+use sunsafepoint_ffi::ffi::*;
+use sunsafepoint_core::guidance::{self, Module, ResetError, SunHeading, UpdateError};
+use sunsafepoint_ffi::{
     AttGuidMsgPayload, IMUSensorBodyMsgPayload, NavAttMsgPayload, SunSafePointConfig, SUNSAFEPOINT_RESET_DONE,
 };
 
@@ -225,7 +230,7 @@ fn run_sequence((mut config, steps): (SunSafePointConfig, Vec<Step>), tally: &Ta
                     continue;
                 }
                 let before = config;
-                let parameters = sunsafepoint::guidance::Parameters {
+                let parameters = sunsafepoint_core::guidance::Parameters {
                     sHatBdyCmd: Vector3::from(before.sHatBdyCmd),
                     minUnitMag: before.minUnitMag,
                     smallAngle: before.smallAngle,

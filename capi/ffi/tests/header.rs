@@ -1,5 +1,5 @@
 //! The checked-in C header must be exactly what the pinned cbindgen generates.
-//! `SUNSAFEPOINT_BLESS_HEADER=1 cargo test --test header` rewrites it.
+//! `SUNSAFEPOINT_BLESS_HEADER=1 cargo test -p sunsafepoint-ffi --test header` rewrites it.
 //! The version macros come from Cargo.toml through Cargo's `CARGO_PKG_VERSION_*`, since
 //! cbindgen cannot evaluate a constant parsed from them.
 
@@ -32,18 +32,18 @@ fn version_macros() -> String {
 /// Verifies: SSP-ABI-2
 #[test]
 fn checked_in_header_matches_cbindgen() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let mut config = cbindgen::Config::from_file(root.join("cbindgen.toml")).expect("cbindgen.toml");
+    let crate_dir = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut config = cbindgen::Config::from_file(crate_dir.join("cbindgen.toml")).expect("cbindgen.toml");
     config.after_includes = Some(version_macros());
     let mut generated = Vec::new();
     cbindgen::Builder::new()
-        .with_crate(root)
+        .with_crate(crate_dir)
         .with_config(config)
         .generate()
         .expect("cbindgen generates the header")
         .write(&mut generated);
     let generated = String::from_utf8(generated).expect("header is UTF-8");
-    let path = root.join("include/sunsafepoint.h");
+    let path = crate_dir.join("../../include/sunsafepoint.h");
     if std::env::var_os("SUNSAFEPOINT_BLESS_HEADER").is_some() {
         std::fs::write(&path, &generated).expect("write header");
     }
@@ -51,17 +51,18 @@ fn checked_in_header_matches_cbindgen() {
     assert!(
         checked_in == generated,
         "include/sunsafepoint.h differs from cbindgen's output; regenerate it with \
-         SUNSAFEPOINT_BLESS_HEADER=1 cargo test --test header and review the diff"
+         SUNSAFEPOINT_BLESS_HEADER=1 cargo test -p sunsafepoint-ffi --test header and review the diff"
     );
 }
 
-/// The `version = "..."` of Cargo.toml's `[package]` table, read from the file itself.
+/// The `version = "..."` of the root Cargo.toml's `[workspace.package]` table, read from
+/// the file itself.
 fn cargo_toml_version(root: &Path) -> (u32, u32, u32) {
     let manifest = std::fs::read_to_string(root.join("Cargo.toml")).expect("read Cargo.toml");
-    let package = manifest.split("\n[").find(|table| table.starts_with("[package]") || table.starts_with("package]"));
+    let package = manifest.split("\n[").find(|table| table.starts_with("workspace.package]"));
     let line = package
         .and_then(|table| table.lines().find(|line| line.starts_with("version = \"")))
-        .expect("[package] version in Cargo.toml");
+        .expect("[workspace.package] version in Cargo.toml");
     let parts: Vec<u32> = line["version = \"".len()..line.len() - 1]
         .split('.')
         .map(|part| part.parse().expect("numeric version component"))
@@ -83,7 +84,7 @@ fn header_define(header: &str, name: &str) -> String {
 /// Verifies: SSP-ABI-3
 #[test]
 fn version_macros_and_function_agree_with_cargo_toml() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let root = &Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let (major, minor, patch) = cargo_toml_version(root);
     let header = std::fs::read_to_string(root.join("include/sunsafepoint.h")).expect("read header");
     assert_eq!(header_define(&header, "SUNSAFEPOINT_VERSION_MAJOR"), major.to_string());
@@ -92,5 +93,5 @@ fn version_macros_and_function_agree_with_cargo_toml() {
     let combined = major * 10_000 + minor * 100 + patch;
     assert_eq!(header_define(&header, "SUNSAFEPOINT_VERSION"), combined.to_string());
     assert_eq!(header_define(&header, "SUNSAFEPOINT_VERSION_STRING"), format!("\"{major}.{minor}.{patch}\""));
-    assert_eq!(sunsafepoint::ffi::SunSafePoint_version(), combined);
+    assert_eq!(sunsafepoint_ffi::ffi::SunSafePoint_version(), combined);
 }

@@ -1,18 +1,24 @@
-//! The C ABI: null checks, the reset-state check and status codes around the core in
-//! [`crate::guidance`]. This is the only module with `unsafe` code.
+//! The C ABI: null and alignment checks, the reset-state check and status codes around the
+//! core crate's [`guidance`]. This is the only module with `unsafe` code.
 //!
-//! Every entry point reads its inputs into locals before writing anything. An update writes
-//! the output message (and the config's telemetry) exactly when its status is
-//! `SUNSAFEPOINT_STATUS_OK` or `SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR`; on every other
-//! status nothing is written.
+//! Every entry point works in three steps, and no Rust reference to caller memory exists at
+//! any time (only raw-pointer reads and writes of whole fields), so the caller's buffers may
+//! overlap:
+//! 1. check every pointer (NULL, alignment) before anything is read;
+//! 2. read the inputs and the config **by value** into locals;
+//! 3. compute with the core, then write the outputs: the output message, then the config's
+//!    telemetry (an update), or the config's derived state (a reset), and only where the
+//!    status says so. An update writes the output message and telemetry exactly when its
+//!    status is `SUNSAFEPOINT_STATUS_OK` or `SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR`; on
+//!    every other status nothing is written.
 
 #![allow(non_snake_case)]
 
 use crate::config::{to_array, SunSafePointConfig, SUNSAFEPOINT_RESET_DONE};
-use crate::guidance::{self, Module, Parameters, ResetError, SunHeading, UpdateError};
 use crate::messages::{AttGuidMsgPayload, IMUSensorBodyMsgPayload, NavAttMsgPayload};
 use core::ffi::{c_char, CStr};
-use nalgebra::Vector3;
+use sunsafepoint_core::guidance::{self, Module, ResetError, SunHeading, UpdateError};
+use sunsafepoint_core::Vector3;
 
 /// Success: the output message (update) or the config (reset) was written.
 ///
@@ -88,22 +94,11 @@ fn update_status(error: UpdateError) -> i32 {
     }
 }
 
-/// Turns a raw pointer into a reference, or returns `SUNSAFEPOINT_STATUS_NULL_POINTER`
-/// (NULL) or `SUNSAFEPOINT_STATUS_MISALIGNED_POINTER` (not aligned to its type) from the
-/// enclosing function, before anything is read through it.
-macro_rules! non_null {
-    ($ptr:expr, as_ref) => {{
-        let ptr = non_null!(@check $ptr);
-        // SAFETY: non-NULL and aligned (checked above); the caller guarantees that it is
-        // valid for reads for the duration of the call, as documented on each entry point.
-        unsafe { &*ptr }
-    }};
-    ($ptr:expr, as_mut) => {{
-        let ptr = non_null!(@check $ptr);
-        // SAFETY: as above, and valid for writes.
-        unsafe { &mut *ptr }
-    }};
-    (@check $ptr:expr) => {{
+/// Returns `SUNSAFEPOINT_STATUS_NULL_POINTER` (NULL) or
+/// `SUNSAFEPOINT_STATUS_MISALIGNED_POINTER` (not aligned to its type) from the enclosing
+/// function, before anything is read through the pointer; otherwise evaluates to it.
+macro_rules! checked {
+    ($ptr:expr) => {{
         let ptr = $ptr;
         if ptr.is_null() {
             return SUNSAFEPOINT_STATUS_NULL_POINTER;
@@ -139,14 +134,25 @@ macro_rules! non_null {
 #[no_mangle]
 pub unsafe extern "C" fn SunSafePoint_reset(config: *mut SunSafePointConfig, callTime: u64) -> i32 {
     let _ = callTime;
-    let config = non_null!(config, as_mut);
-    match guidance::reset(&config.parameters()) {
+    let config = checked!(config);
+    // SAFETY: non-NULL and aligned (checked above); the caller guarantees that it points to
+    // a valid config that no other thread accesses during the call. Read by value: no
+    // reference to it exists.
+    let stored = unsafe { config.read() };
+    match guidance::reset(&stored.parameters()) {
         Ok(module) => {
-            config.store_reset(&module);
+            // SAFETY: as above, and valid for writes; whole fields written through the raw
+            // pointer.
+            unsafe {
+                (*config).sHatBdyCmd = to_array(&module.parameters().sHatBdyCmd);
+                (*config).eHat180_B = to_array(&module.eHat180_B());
+                (*config).resetState = SUNSAFEPOINT_RESET_DONE;
+            }
             SUNSAFEPOINT_STATUS_OK
         }
         Err(error) => {
-            config.resetState = 0;
+            // SAFETY: as above.
+            unsafe { (*config).resetState = 0 };
             reset_status(error)
         }
     }
@@ -203,9 +209,11 @@ pub unsafe extern "C" fn SunSafePoint_update(
     attGuidanceOutMsg: *mut AttGuidMsgPayload,
 ) -> i32 {
     let _ = callTime;
-    let rate = &non_null!(imuInMsg, as_ref).AngVelBody;
+    // SAFETY: called only with `imuInMsg` once checked (non-NULL, aligned); the caller
+    // guarantees it is valid for reads. Copies the field: no reference is made.
+    let rate_of = |imu: *const IMUSensorBodyMsgPayload| unsafe { (*imu).AngVelBody };
     // SAFETY: the caller's guarantees, passed on.
-    unsafe { update_with_rate(config, sunDirectionInMsg, rate, attGuidanceOutMsg) }
+    unsafe { update_with_rate(config, sunDirectionInMsg, imuInMsg, rate_of, attGuidanceOutMsg) }
 }
 
 /// One guidance update with Basilisk's wiring since release 0.3.1: the body rate comes from
@@ -233,93 +241,59 @@ pub unsafe extern "C" fn SunSafePoint_updateNav(
     attGuidanceOutMsg: *mut AttGuidMsgPayload,
 ) -> i32 {
     let _ = callTime;
-    let rate = &non_null!(imuInMsg, as_ref).omega_BN_B;
+    // SAFETY: as in `SunSafePoint_update`.
+    let rate_of = |imu: *const NavAttMsgPayload| unsafe { (*imu).omega_BN_B };
     // SAFETY: the caller's guarantees, passed on.
-    unsafe { update_with_rate(config, sunDirectionInMsg, rate, attGuidanceOutMsg) }
+    unsafe { update_with_rate(config, sunDirectionInMsg, imuInMsg, rate_of, attGuidanceOutMsg) }
 }
 
-/// A message vector as a core vector, in place (the layouts are the same, asserted with
-/// `module_in`'s): the body rate is read only where the update uses it, at its end, rather
-/// than held in registers throughout.
-#[inline(always)]
-fn vector_in(v: &[f64; 3]) -> &Vector3<f64> {
-    // SAFETY: `Vector3<f64>` has the layout of [f64; 3] (nalgebra's `Matrix` is repr(C)
-    // over a repr(transparent) `ArrayStorage` of [[f64; 3]; 1]; its size and alignment are
-    // asserted below), every bit pattern is a valid f64, and the reference borrows the message.
-    unsafe { &*(v as *const [f64; 3]).cast::<Vector3<f64>>() }
-}
-
-/// Reads a message vector one component at a time. Callers typically have just written
-/// the message, field by field or with a memcpy of their own; a wider load spanning two of
-/// those stores cannot be forwarded from the store buffer and stalls the pipeline, so the
-/// loads are kept scalar (volatile, which the compiler may not merge).
-#[inline(always)]
-fn load_vector(v: &[f64; 3]) -> Vector3<f64> {
-    // SAFETY: each pointer comes from a reference to an initialised f64.
-    unsafe { Vector3::new(core::ptr::read_volatile(&v[0]), core::ptr::read_volatile(&v[1]), core::ptr::read_volatile(&v[2])) }
-}
-
-/// The module state in a config, read in place: the config's first fields are a `Module`'s,
-/// in the same order and layout (asserted below), so an update reads each parameter where
-/// it uses it instead of copying them all first.
-#[inline(always)]
-fn module_in(config: &SunSafePointConfig) -> &Module {
-    // SAFETY: `Module` (repr(C)) has the layout of the config's first fields (asserted
-    // below), every bit pattern is a valid f64, and the reference borrows the config.
-    unsafe { &*(config as *const SunSafePointConfig).cast::<Module>() }
-}
-
-// The layouts `module_in` and `vector_in` rely on.
-const _: () = {
-    use core::mem::{align_of, offset_of, size_of};
-    type C = SunSafePointConfig;
-    assert!(offset_of!(Module, parameters) == 0);
-    assert!(offset_of!(Parameters, sHatBdyCmd) == offset_of!(C, sHatBdyCmd));
-    assert!(offset_of!(Parameters, minUnitMag) == offset_of!(C, minUnitMag));
-    assert!(offset_of!(Parameters, smallAngle) == offset_of!(C, smallAngle));
-    assert!(offset_of!(Parameters, omega_RN_B) == offset_of!(C, omega_RN_B));
-    assert!(offset_of!(Parameters, sunAxisSpinRate) == offset_of!(C, sunAxisSpinRate));
-    assert!(offset_of!(Module, eHat180_B) == offset_of!(C, eHat180_B));
-    assert!(size_of::<Vector3<f64>>() == size_of::<[f64; 3]>());
-    assert!(align_of::<Vector3<f64>>() == align_of::<[f64; 3]>());
-    assert!(size_of::<Module>() == offset_of!(C, eHat180_B) + size_of::<[f64; 3]>());
-    assert!(align_of::<Module>() <= align_of::<C>());
-};
-
-/// The part both update entry points share, once the body rate has been found. Inlined
-/// into each, so that the inputs are read once, straight from the caller's messages.
+/// The part both update entry points share. `rate_of` reads the body rate from the
+/// checked rate message pointer (`AngVelBody` or `omega_BN_B`), by value.
 ///
 /// # Safety
-/// As for the entry points: each pointer is NULL or valid, and the output message does not
-/// overlap the config or an input message.
+/// As for the entry points: each pointer is NULL, misaligned (refused), or valid for the
+/// access its type implies, and not accessed by another thread during the call. `rate_of`
+/// is called only with the checked `imuInMsg`.
 #[inline(always)]
-unsafe fn update_with_rate(
+unsafe fn update_with_rate<M>(
     config: *mut SunSafePointConfig,
     sunDirectionInMsg: *const NavAttMsgPayload,
-    omega_BN_B: &[f64; 3],
+    imuInMsg: *const M,
+    rate_of: impl FnOnce(*const M) -> [f64; 3],
     attGuidanceOutMsg: *mut AttGuidMsgPayload,
 ) -> i32 {
-    let sun = &non_null!(sunDirectionInMsg, as_ref).vehSunPntBdy;
-    let out = non_null!(attGuidanceOutMsg, as_mut);
-    let config = non_null!(config, as_mut);
-    if config.resetState != SUNSAFEPOINT_RESET_DONE {
+    // 1. Every pointer checked, in the documented order, before anything is read.
+    let imuInMsg = checked!(imuInMsg);
+    let sunDirectionInMsg = checked!(sunDirectionInMsg);
+    let attGuidanceOutMsg = checked!(attGuidanceOutMsg);
+    let config = checked!(config);
+    // 2. The inputs, by value.
+    // SAFETY: each pointer is non-NULL and aligned (checked above) and valid for reads (the
+    // caller's guarantee); each read copies a field or the whole struct, so no reference to
+    // caller memory exists and the buffers may overlap one another.
+    let (omega_BN_B, sun, stored) = unsafe { (rate_of(imuInMsg), (*sunDirectionInMsg).vehSunPntBdy, config.read()) };
+    if stored.resetState != SUNSAFEPOINT_RESET_DONE {
         return SUNSAFEPOINT_STATUS_NOT_RESET;
     }
-    // A config edited in place since its reset is checked, not trusted (see `Module`).
-    let module = module_in(config);
-    if let Err(error) = module.check_reset_state() {
-        return reset_status(error);
-    }
-    match guidance::evaluate(module, &load_vector(sun), vector_in(omega_BN_B)) {
+    let module = match Module::from_reset_state(stored.parameters(), Vector3::from(stored.eHat180_B)) {
+        Ok(module) => module,
+        Err(error) => return reset_status(error),
+    };
+    // 3. The core's update, then the outputs where the status says so.
+    match guidance::update(&module, &Vector3::from(sun), &Vector3::from(omega_BN_B)) {
         Ok(update) => {
-            let g = &update.guidance;
-            *out = AttGuidMsgPayload {
-                sigma_BR: to_array(&g.sigma_BR),
-                omega_BR_B: to_array(&g.omega_BR_B),
-                omega_RN_B: to_array(&g.omega_RN_B),
-                domega_RN_B: to_array(&g.domega_RN_B),
-            };
-            config.store_telemetry(&update);
+            // SAFETY: both pointers are non-NULL, aligned and valid for writes (the caller's
+            // guarantee); whole values are written through the raw pointers, the message
+            // first, so where it overlaps the config the telemetry written after it stands.
+            unsafe {
+                attGuidanceOutMsg.write(AttGuidMsgPayload::from(&update.guidance));
+                if let Some(angle) = update.sunAngleErr {
+                    (*config).sunAngleErr = angle;
+                }
+                if let Some(axis) = update.sunMnvrVec {
+                    (*config).sunMnvrVec = to_array(&axis);
+                }
+            }
             // The no-sun guidance of a heading that was not finite is written, and reported.
             if update.sun == SunHeading::NotFinite {
                 SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR
@@ -344,26 +318,28 @@ pub extern "C" fn SunSafePoint_statusName(status: i32) -> *const c_char {
     status_name(status).as_ptr()
 }
 
-/// Parses one decimal component of the crate version at compile time. A component of
-/// `limit` or more fails the build: it would make `SUNSAFEPOINT_VERSION` ambiguous.
-const fn version_component(digits: &str, limit: u32) -> u32 {
-    let digits = digits.as_bytes();
-    assert!(!digits.is_empty(), "empty version component");
-    let mut value = 0u32;
-    let mut i = 0;
-    while i < digits.len() {
-        assert!(digits[i].is_ascii_digit(), "version component is not decimal");
-        value = value * 10 + (digits[i] - b'0') as u32;
-        i += 1;
+/// One decimal component of the crate version (`CARGO_PKG_VERSION_*`, from the workspace
+/// version in the root Cargo.toml), parsed at compile time: anything else stops the build.
+const fn version_component(digits: &str) -> u32 {
+    match u32::from_str_radix(digits, 10) {
+        Ok(value) => value,
+        Err(_) => panic!("version component is not a decimal number"),
     }
-    assert!(value < limit, "version component too large for SUNSAFEPOINT_VERSION");
-    value
 }
 
-/// `MAJOR * 10000 + MINOR * 100 + PATCH`, from Cargo.toml.
-const VERSION: u32 = version_component(env!("CARGO_PKG_VERSION_MAJOR"), 400_000) * 10_000
-    + version_component(env!("CARGO_PKG_VERSION_MINOR"), 100) * 100
-    + version_component(env!("CARGO_PKG_VERSION_PATCH"), 100);
+const VERSION_MAJOR: u32 = version_component(env!("CARGO_PKG_VERSION_MAJOR"));
+const VERSION_MINOR: u32 = version_component(env!("CARGO_PKG_VERSION_MINOR"));
+const VERSION_PATCH: u32 = version_component(env!("CARGO_PKG_VERSION_PATCH"));
+
+/// `MAJOR * 10000 + MINOR * 100 + PATCH`. A minor or patch of 100 or more would make the
+/// number ambiguous, and a major that overflows it would wrap: either stops the build.
+const VERSION: u32 = {
+    assert!(VERSION_MINOR < 100 && VERSION_PATCH < 100, "version component too large for SUNSAFEPOINT_VERSION");
+    match VERSION_MAJOR.checked_mul(10_000) {
+        Some(major) => major + VERSION_MINOR * 100 + VERSION_PATCH,
+        None => panic!("major version too large for SUNSAFEPOINT_VERSION"),
+    }
+};
 
 /// The version of the library linked, as `MAJOR * 10000 + MINOR * 100 + PATCH` (10203 for
 /// 1.2.3): the value of `SUNSAFEPOINT_VERSION` in the header of the same release. Compare
@@ -371,23 +347,4 @@ const VERSION: u32 = version_component(env!("CARGO_PKG_VERSION_MAJOR"), 400_000)
 #[no_mangle]
 pub extern "C" fn SunSafePoint_version() -> u32 {
     VERSION
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The version parser run as code (the build evaluates it only at compile time):
-    /// decimal components below the limit parse, anything else stops the build.
-    /// Verifies: SSP-ABI-3
-    #[test]
-    fn version_components_parse_or_stop_the_build() {
-        assert_eq!(version_component("0", 100), 0);
-        assert_eq!(version_component("42", 100), 42);
-        assert_eq!(version_component("399999", 400_000), 399_999);
-        for (digits, limit) in [("", 100), ("1a", 100), ("-1", 100), ("100", 100)] {
-            assert!(std::panic::catch_unwind(|| version_component(digits, limit)).is_err(), "{digits:?} < {limit}");
-        }
-        assert_eq!(SunSafePoint_version(), VERSION);
-    }
 }
