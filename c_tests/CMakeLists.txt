@@ -4,7 +4,7 @@
 set(SUNSAFEPOINT_MEMO_CHECKS
   check1_nominal check2_no_sun check3_aligned check4_opposed check5_opposed_b1
   check6_no_sun_no_search check7_spin)
-set(SUNSAFEPOINT_POLICY_CHECKS check8_bad_input)
+set(SUNSAFEPOINT_POLICY_CHECKS check8_bad_input check9_parameter_edits check10_overlapping_buffers)
 
 # The C side under AddressSanitizer and UndefinedBehaviorSanitizer (gcc or clang), in a
 # build directory of its own: every finding aborts the test.

@@ -38,6 +38,12 @@
 #define SUNSAFEPOINT_RESET_DONE 1397968978
 
 /**
+ * [-] The shortest `sHatBdyCmd` a reset accepts, before normalising it (as Basilisk's
+ * module: a shorter axis is refused with `SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`).
+ */
+#define SUNSAFEPOINT_MIN_COMMANDED_AXIS_NORM 0.1
+
+/**
  * Success: the output message (update) or the config (reset) was written.
  *
  * The rule for every status of an update: `SUNSAFEPOINT_STATUS_OK` and
@@ -59,18 +65,20 @@
 #define SUNSAFEPOINT_STATUS_NOT_RESET 2
 
 /**
- * Reset: `sHatBdyCmd` has a NaN or infinite component, or a norm below 0.1. Update: the
- * unit `sHatBdyCmd` (whenever the sun heading is used) or the unit `eHat180_B`
- * perpendicular to it (where the 180° axis is used) that reset left has been edited since
- * (reset again).
+ * Reset: `sHatBdyCmd` has a NaN or infinite component, or a norm below
+ * `SUNSAFEPOINT_MIN_COMMANDED_AXIS_NORM`. Update: the unit `sHatBdyCmd` (whenever the sun
+ * heading is used) or the unit `eHat180_B` perpendicular to it (where the 180° axis is
+ * used) that reset left has been edited since (`sHatBdyCmd` takes effect only at a reset:
+ * reset again).
  */
 #define SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS 3
 
 /**
  * Reset: `minUnitMag` or `smallAngle` is negative, NaN or infinite, or `omega_RN_B` or
  * `sunAxisSpinRate` is NaN or infinite. Update: `minUnitMag` or `smallAngle` has been edited
- * to such a value since reset (rates edited to non-finite values surface as
- * `SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT` where they are used).
+ * to such a value since reset (the tuning parameters take effect at the next update; rates
+ * edited to non-finite values surface as `SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT` where they
+ * are used).
  */
 #define SUNSAFEPOINT_STATUS_INVALID_PARAMETER 4
 
@@ -109,11 +117,26 @@
  * A zero-initialised struct (`SunSafePointConfig c = {0};`) holds Basilisk's defaults: set
  * `sHatBdyCmd` (and any other parameter), then call `SunSafePoint_reset`. All vectors are in
  * body-frame (B) components.
+ *
+ * When a parameter takes effect (the one rule, also in docs/input-policy.md):
+ * - `sHatBdyCmd` takes effect only at a reset, which checks it, normalises it in place and
+ *   derives `eHat180_B` from it. Updates use the unit axis and `eHat180_B` that the reset
+ *   stored: do not write either between resets. An update refuses with
+ *   `SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS` an axis that is no longer a unit vector
+ *   (checked whenever the sun heading is used) and an `eHat180_B` that is no longer a unit
+ *   vector perpendicular to it (checked where the 180-degree axis is used).
+ * - The tuning parameters `minUnitMag`, `smallAngle`, `omega_RN_B` and `sunAxisSpinRate`
+ *   may be written between updates, without a reset, and take effect at the next update,
+ *   which checks them: a negative or non-finite threshold is refused with
+ *   `SUNSAFEPOINT_STATUS_INVALID_PARAMETER`, and a non-finite rate, where the update uses
+ *   it, with `SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT`; nothing is written on either refusal,
+ *   and a valid value works again at the next update.
+ * - A reset checks all five parameters.
  */
 typedef struct {
   /**
    * [-] REQUIRED. Commanded body axis to point at the sun. Any norm >= 0.1; reset
-   * normalises it in place.
+   * normalises it in place. Takes effect only at a reset.
    */
   double sHatBdyCmd[3];
   /**
@@ -236,11 +259,13 @@ extern "C" {
 
 /**
  * Validates the parameters, normalises `sHatBdyCmd` in place and computes `eHat180_B`
- * (memo eqs. 8-9). Call before the first update and again after changing any parameter.
+ * (memo eqs. 8-9). Call before the first update and again after changing `sHatBdyCmd`
+ * (the tuning parameters take effect at the next update: see `SunSafePointConfig`).
  *
  * Refused, in this order: a NULL config (`SUNSAFEPOINT_STATUS_NULL_POINTER`) or one not
  * aligned to 8 bytes (`SUNSAFEPOINT_STATUS_MISALIGNED_POINTER`), neither read nor written;
- * `sHatBdyCmd` non-finite or of norm below 0.1 (`SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`);
+ * `sHatBdyCmd` non-finite or of norm below `SUNSAFEPOINT_MIN_COMMANDED_AXIS_NORM`
+ * (`SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`);
  * `minUnitMag` or `smallAngle` negative or non-finite, or `omega_RN_B` or `sunAxisSpinRate`
  * non-finite (`SUNSAFEPOINT_STATUS_INVALID_PARAMETER`). A failed reset changes nothing but
  * `resetState`, which marks the config unusable: updates return
@@ -255,7 +280,7 @@ extern "C" {
  *
  * # Safety
  * `config` is NULL, or misaligned (refused), or points to a valid, writable
- * `SunSafePointConfig` not accessed by another thread during the call.
+ * `SunSafePointConfig` that no other thread accesses during the call.
  */
 int32_t SunSafePoint_reset(SunSafePointConfig *config, uint64_t callTime);
 
@@ -274,7 +299,8 @@ int32_t SunSafePoint_reset(SunSafePointConfig *config, uint64_t callTime);
  * aligned to its type (`SUNSAFEPOINT_STATUS_MISALIGNED_POINTER`), each argument in turn;
  * then a config not reset successfully, never or not since a failed reset
  * (`SUNSAFEPOINT_STATUS_NOT_RESET`); thresholds edited in place since the reset to invalid
- * values (`SUNSAFEPOINT_STATUS_INVALID_PARAMETER`); a NaN or infinite component of the body
+ * values (`SUNSAFEPOINT_STATUS_INVALID_PARAMETER`: the tuning parameters take effect at the
+ * next update, see `SunSafePointConfig`); a NaN or infinite component of the body
  * rate (`SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE`), whatever the sun heading; then, where
  * the update uses them, axes edited since the reset
  * (`SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`); and a result that would not be finite,
@@ -296,12 +322,16 @@ int32_t SunSafePoint_reset(SunSafePointConfig *config, uint64_t callTime);
  * @return `SUNSAFEPOINT_STATUS_OK` or `SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR` (output
  *         written), or one of the refusals (nothing written).
  *
+ * The buffers may overlap (the output message over an input message, one message passed as
+ * both inputs, the config inside a message buffer): every input and the config are read by
+ * value before anything is written, so the output is computed from the inputs as they were
+ * at the call; then the output message is written, then the config's telemetry.
+ *
  * # Safety
  * Each pointer is NULL, or misaligned (refused), or valid for the access its type implies
- * (the config and output writable) and not written by another thread during the call; the
- * output message does not overlap the config or an input message. Every struct of this
- * header has the alignment of `double` (8 bytes on every supported target): a pointer into
- * a byte buffer must be aligned to it.
+ * (the config and output writable), and no other thread accesses what it points to during
+ * the call. Every struct of this header has the alignment of `double` (8 bytes on every
+ * supported target): a pointer into a byte buffer must be aligned to it.
  */
 int32_t SunSafePoint_update(SunSafePointConfig *config,
                             uint64_t callTime,

@@ -82,6 +82,34 @@ impl SunSafePoint {
         Ok(UpdateOutput { guidance: update.guidance, sun: update.sun })
     }
 
+    /// Changes the tuning parameters `minUnitMag`, `smallAngle`, `omega_RN_B` and
+    /// `sunAxisSpinRate` between updates, without a reset: they take effect at the next
+    /// update (the rule of docs/input-policy.md, "Editing parameters"). They are checked as
+    /// [`SunSafePoint::new`] checks them; on an error nothing changes. The commanded axis
+    /// `sHatBdyCmd` takes effect only through a new module ([`SunSafePoint::new`]), and the
+    /// one in `tuning` is ignored.
+    ///
+    /// ```
+    /// use nalgebra::Vector3;
+    /// use sunsafepoint::{Parameters, ResetError, SunHeading, SunSafePoint};
+    ///
+    /// let mut module = SunSafePoint::new(Parameters::new(Vector3::z()))?;
+    /// let short_sun = Vector3::new(0.5, 0.0, 0.0);
+    /// assert_eq!(module.update(&short_sun, &Vector3::zeros())?.sun, SunHeading::Used);
+    /// let mut tuning = *module.parameters();
+    /// tuning.minUnitMag = 0.75;
+    /// module.set_tuning(&tuning)?;
+    /// assert_eq!(module.update(&short_sun, &Vector3::zeros())?.sun, SunHeading::BelowMinUnitMag);
+    /// tuning.smallAngle = -1.0;
+    /// assert_eq!(module.set_tuning(&tuning), Err(ResetError::Parameter));
+    /// assert_eq!(module.parameters().smallAngle, 0.0);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn set_tuning(&mut self, tuning: &Parameters) -> Result<(), ResetError> {
+        self.module = self.module.with_tuning(tuning)?;
+        Ok(())
+    }
+
     /// The parameters in use, with `sHatBdyCmd` normalised.
     pub fn parameters(&self) -> &Parameters {
         &self.module.parameters
@@ -157,6 +185,7 @@ impl core::error::Error for UpdateError {}
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::guidance::SunHeading;
 
     /// Each error displays its own description and is a `std::error::Error`, so `?` into a
     /// `Box<dyn Error>` keeps the reason.
@@ -172,6 +201,35 @@ mod tests {
         ];
         for (error, description) in &descriptions {
             assert_eq!(error.to_string(), *description);
+        }
+    }
+
+    /// The parameter rule in Rust: tuning set between updates takes effect at the next one,
+    /// is checked as at construction (nothing changes on an error), and leaves the
+    /// commanded axis and `eHat180_B` of the construction.
+    /// Verifies: SSP-POL-6
+    #[test]
+    fn tuning_takes_effect_at_the_next_update() {
+        let mut module = SunSafePoint::new(Parameters::new(Vector3::new(0.0, 0.0, 2.0))).expect("valid");
+        let short_sun = Vector3::new(0.5, 0.0, 0.0);
+        assert_eq!(module.update(&short_sun, &Vector3::zeros()).unwrap().sun, SunHeading::Used);
+        let mut tuning = Parameters::new(Vector3::x());
+        tuning.minUnitMag = 0.75;
+        tuning.omega_RN_B = Vector3::new(0.0, 0.0, 0.1);
+        module.set_tuning(&tuning).expect("valid tuning");
+        let search = module.update(&short_sun, &Vector3::zeros()).unwrap();
+        assert_eq!(search.sun, SunHeading::BelowMinUnitMag);
+        assert_eq!(search.guidance.omega_RN_B, tuning.omega_RN_B);
+        assert_eq!(module.parameters().sHatBdyCmd, Vector3::z());
+        assert_eq!(module.eHat180_B(), Vector3::y());
+        for bad in [
+            Parameters { smallAngle: -1.0, ..tuning },
+            Parameters { minUnitMag: f64::NAN, ..tuning },
+            Parameters { sunAxisSpinRate: f64::INFINITY, ..tuning },
+            Parameters { omega_RN_B: Vector3::new(f64::NAN, 0.0, 0.0), ..tuning },
+        ] {
+            assert_eq!(module.set_tuning(&bad), Err(ResetError::Parameter));
+            assert_eq!(module.parameters(), &Parameters { sHatBdyCmd: Vector3::z(), ..tuning });
         }
     }
 }

@@ -79,6 +79,15 @@ impl Module {
         self.eHat180_B
     }
 
+    /// This module with the tuning parameters (`minUnitMag`, `smallAngle`, `omega_RN_B`,
+    /// `sunAxisSpinRate`) of `tuning`, checked as [`reset`] checks them; the commanded axis
+    /// and `eHat180_B` stay those of the reset (`tuning.sHatBdyCmd` is ignored).
+    pub fn with_tuning(&self, tuning: &Parameters) -> Result<Module, ResetError> {
+        check_tuning(tuning)?;
+        let parameters = Parameters { sHatBdyCmd: self.parameters.sHatBdyCmd, ..*tuning };
+        Ok(Module { parameters, eHat180_B: self.eHat180_B })
+    }
+
     /// The module state from what a successful [`reset`] returned and the caller stored
     /// (the C config keeps it between calls): `parameters` with the unit `sHatBdyCmd`, and
     /// `eHat180_B`. The tuning parameters may have been edited since (docs/input-policy.md,

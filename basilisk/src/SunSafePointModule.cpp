@@ -16,13 +16,15 @@ void SunSafePointModule::SelfInit() {
     this->lastStatus = -1;
 }
 
-void SunSafePointModule::copyParametersIn() {
-    copy3(this->config.sHatBdyCmd, this->sHatBdyCmd);
+/* The library's parameter rule (SunSafePointConfig in sunsafepoint.h): the tuning
+ * parameters take effect at the next update, so every step copies them in, as Basilisk's
+ * module reads them at every update; sHatBdyCmd takes effect only at a reset, so only Reset
+ * copies it in (a new sHatBdyCmd set between resets waits for the next Reset). */
+void SunSafePointModule::copyTuningIn() {
     this->config.minUnitMag = this->minUnitMag;
     this->config.smallAngle = this->smallAngle;
     copy3(this->config.omega_RN_B, this->omega_RN_B);
     this->config.sunAxisSpinRate = this->sunAxisSpinRate;
-    copy3(this->config.eHat180_B, this->eHat180_B);
 }
 
 /* As Basilisk 2.12.1: an unconnected input, then a commanded axis shorter than 0.1, raise
@@ -35,7 +37,8 @@ void SunSafePointModule::Reset(uint64_t currentSimNanos) {
     if (!NavAttMsg_C_isLinked(&this->imuInMsg)) {
         this->bskLogger.bskLog(BSK_ERROR, "Error: sunSafePoint.imuInMsg wasn't connected.");
     }
-    this->copyParametersIn();
+    copy3(this->config.sHatBdyCmd, this->sHatBdyCmd);
+    this->copyTuningIn();
     const int32_t status = SunSafePoint_reset(&this->config, currentSimNanos);
     if (status == SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS) {
         this->bskLogger.bskLog(BSK_ERROR,
@@ -63,7 +66,7 @@ void SunSafePointModule::Reset(uint64_t currentSimNanos) {
 void SunSafePointModule::UpdateState(uint64_t currentSimNanos) {
     const NavAttMsgPayload sun = NavAttMsg_C_read(&this->sunDirectionInMsg);
     const NavAttMsgPayload nav = NavAttMsg_C_read(&this->imuInMsg);
-    this->copyParametersIn();
+    this->copyTuningIn();
     AttGuidMsgPayload out{};
     const int32_t status = SunSafePoint_updateNav(&this->config, currentSimNanos, &sun, &nav, &out);
     const bool written = status == SUNSAFEPOINT_STATUS_OK || status == SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR;

@@ -39,9 +39,10 @@ class SunSafePointModule : public SysModel {
     BSKLogger bskLogger;  //!< changes of condition logged here (warnings, recovery as information), Reset errors as errors
 
   private:
-    /* The library's config: parameters are copied in from the members above before each
-     * call, and what the library writes (normalised axis, eHat180_B, telemetry) is copied
-     * back after a successful one. */
+    /* The library's config: the tuning parameters are copied in from the members above
+     * before each call, sHatBdyCmd before each Reset (the library's parameter rule), and
+     * what the library writes (normalised axis, eHat180_B, telemetry) is copied back after
+     * a successful call. */
     SunSafePointConfig config{};
 
     /* The status of the last update, -1 before the first since SelfInit or Reset: a
@@ -50,7 +51,7 @@ class SunSafePointModule : public SysModel {
     bool published = false;      /* attGuidanceOutMsg written since SelfInit */
     uint64_t publishedNanos = 0;  /* [ns] when it was last written */
 
-    void copyParametersIn();
+    void copyTuningIn();
     void logChange(int32_t status, uint64_t currentSimNanos);
 };
 

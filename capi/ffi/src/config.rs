@@ -16,11 +16,26 @@ pub const SUNSAFEPOINT_RESET_DONE: u32 = 0x5353_5052;
 /// A zero-initialised struct (`SunSafePointConfig c = {0};`) holds Basilisk's defaults: set
 /// `sHatBdyCmd` (and any other parameter), then call `SunSafePoint_reset`. All vectors are in
 /// body-frame (B) components.
+///
+/// When a parameter takes effect (the one rule, also in docs/input-policy.md):
+/// - `sHatBdyCmd` takes effect only at a reset, which checks it, normalises it in place and
+///   derives `eHat180_B` from it. Updates use the unit axis and `eHat180_B` that the reset
+///   stored: do not write either between resets. An update refuses with
+///   `SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS` an axis that is no longer a unit vector
+///   (checked whenever the sun heading is used) and an `eHat180_B` that is no longer a unit
+///   vector perpendicular to it (checked where the 180-degree axis is used).
+/// - The tuning parameters `minUnitMag`, `smallAngle`, `omega_RN_B` and `sunAxisSpinRate`
+///   may be written between updates, without a reset, and take effect at the next update,
+///   which checks them: a negative or non-finite threshold is refused with
+///   `SUNSAFEPOINT_STATUS_INVALID_PARAMETER`, and a non-finite rate, where the update uses
+///   it, with `SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT`; nothing is written on either refusal,
+///   and a valid value works again at the next update.
+/// - A reset checks all five parameters.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct SunSafePointConfig {
     /// [-] REQUIRED. Commanded body axis to point at the sun. Any norm >= 0.1; reset
-    /// normalises it in place.
+    /// normalises it in place. Takes effect only at a reset.
     pub sHatBdyCmd: [f64; 3],
     /// [-] The sun heading is used only when its norm is strictly greater. Default 0.
     pub minUnitMag: f64,

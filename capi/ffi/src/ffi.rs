@@ -20,6 +20,11 @@ use core::ffi::{c_char, CStr};
 use sunsafepoint_core::guidance::{self, Module, ResetError, SunHeading, UpdateError};
 use sunsafepoint_core::Vector3;
 
+/// [-] The shortest `sHatBdyCmd` a reset accepts, before normalising it (as Basilisk's
+/// module: a shorter axis is refused with `SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`).
+pub const SUNSAFEPOINT_MIN_COMMANDED_AXIS_NORM: f64 = 0.1;
+const _: () = assert!(SUNSAFEPOINT_MIN_COMMANDED_AXIS_NORM == sunsafepoint_core::guidance::MIN_COMMANDED_AXIS_NORM);
+
 /// Success: the output message (update) or the config (reset) was written.
 ///
 /// The rule for every status of an update: `SUNSAFEPOINT_STATUS_OK` and
@@ -32,15 +37,17 @@ pub const SUNSAFEPOINT_STATUS_NULL_POINTER: i32 = 1;
 /// Update: the config has not been reset successfully (never reset, or the last reset
 /// failed). Nothing was written.
 pub const SUNSAFEPOINT_STATUS_NOT_RESET: i32 = 2;
-/// Reset: `sHatBdyCmd` has a NaN or infinite component, or a norm below 0.1. Update: the
-/// unit `sHatBdyCmd` (whenever the sun heading is used) or the unit `eHat180_B`
-/// perpendicular to it (where the 180° axis is used) that reset left has been edited since
-/// (reset again).
+/// Reset: `sHatBdyCmd` has a NaN or infinite component, or a norm below
+/// `SUNSAFEPOINT_MIN_COMMANDED_AXIS_NORM`. Update: the unit `sHatBdyCmd` (whenever the sun
+/// heading is used) or the unit `eHat180_B` perpendicular to it (where the 180° axis is
+/// used) that reset left has been edited since (`sHatBdyCmd` takes effect only at a reset:
+/// reset again).
 pub const SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS: i32 = 3;
 /// Reset: `minUnitMag` or `smallAngle` is negative, NaN or infinite, or `omega_RN_B` or
 /// `sunAxisSpinRate` is NaN or infinite. Update: `minUnitMag` or `smallAngle` has been edited
-/// to such a value since reset (rates edited to non-finite values surface as
-/// `SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT` where they are used).
+/// to such a value since reset (the tuning parameters take effect at the next update; rates
+/// edited to non-finite values surface as `SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT` where they
+/// are used).
 pub const SUNSAFEPOINT_STATUS_INVALID_PARAMETER: i32 = 4;
 /// Update: the sun heading `vehSunPntBdy` was not finite (a NaN or infinite component); the
 /// no-sun guidance was written, as for a heading no longer than `minUnitMag` (memo §1.2.2:
@@ -111,11 +118,13 @@ macro_rules! checked {
 }
 
 /// Validates the parameters, normalises `sHatBdyCmd` in place and computes `eHat180_B`
-/// (memo eqs. 8-9). Call before the first update and again after changing any parameter.
+/// (memo eqs. 8-9). Call before the first update and again after changing `sHatBdyCmd`
+/// (the tuning parameters take effect at the next update: see `SunSafePointConfig`).
 ///
 /// Refused, in this order: a NULL config (`SUNSAFEPOINT_STATUS_NULL_POINTER`) or one not
 /// aligned to 8 bytes (`SUNSAFEPOINT_STATUS_MISALIGNED_POINTER`), neither read nor written;
-/// `sHatBdyCmd` non-finite or of norm below 0.1 (`SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`);
+/// `sHatBdyCmd` non-finite or of norm below `SUNSAFEPOINT_MIN_COMMANDED_AXIS_NORM`
+/// (`SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`);
 /// `minUnitMag` or `smallAngle` negative or non-finite, or `omega_RN_B` or `sunAxisSpinRate`
 /// non-finite (`SUNSAFEPOINT_STATUS_INVALID_PARAMETER`). A failed reset changes nothing but
 /// `resetState`, which marks the config unusable: updates return
@@ -130,7 +139,7 @@ macro_rules! checked {
 ///
 /// # Safety
 /// `config` is NULL, or misaligned (refused), or points to a valid, writable
-/// `SunSafePointConfig` not accessed by another thread during the call.
+/// `SunSafePointConfig` that no other thread accesses during the call.
 #[no_mangle]
 pub unsafe extern "C" fn SunSafePoint_reset(config: *mut SunSafePointConfig, callTime: u64) -> i32 {
     let _ = callTime;
@@ -172,7 +181,8 @@ pub unsafe extern "C" fn SunSafePoint_reset(config: *mut SunSafePointConfig, cal
 /// aligned to its type (`SUNSAFEPOINT_STATUS_MISALIGNED_POINTER`), each argument in turn;
 /// then a config not reset successfully, never or not since a failed reset
 /// (`SUNSAFEPOINT_STATUS_NOT_RESET`); thresholds edited in place since the reset to invalid
-/// values (`SUNSAFEPOINT_STATUS_INVALID_PARAMETER`); a NaN or infinite component of the body
+/// values (`SUNSAFEPOINT_STATUS_INVALID_PARAMETER`: the tuning parameters take effect at the
+/// next update, see `SunSafePointConfig`); a NaN or infinite component of the body
 /// rate (`SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE`), whatever the sun heading; then, where
 /// the update uses them, axes edited since the reset
 /// (`SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`); and a result that would not be finite,
@@ -194,12 +204,16 @@ pub unsafe extern "C" fn SunSafePoint_reset(config: *mut SunSafePointConfig, cal
 /// @return `SUNSAFEPOINT_STATUS_OK` or `SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR` (output
 ///         written), or one of the refusals (nothing written).
 ///
+/// The buffers may overlap (the output message over an input message, one message passed as
+/// both inputs, the config inside a message buffer): every input and the config are read by
+/// value before anything is written, so the output is computed from the inputs as they were
+/// at the call; then the output message is written, then the config's telemetry.
+///
 /// # Safety
 /// Each pointer is NULL, or misaligned (refused), or valid for the access its type implies
-/// (the config and output writable) and not written by another thread during the call; the
-/// output message does not overlap the config or an input message. Every struct of this
-/// header has the alignment of `double` (8 bytes on every supported target): a pointer into
-/// a byte buffer must be aligned to it.
+/// (the config and output writable), and no other thread accesses what it points to during
+/// the call. Every struct of this header has the alignment of `double` (8 bytes on every
+/// supported target): a pointer into a byte buffer must be aligned to it.
 #[no_mangle]
 pub unsafe extern "C" fn SunSafePoint_update(
     config: *mut SunSafePointConfig,

@@ -42,8 +42,8 @@ fn memo_checks_pass_when_called_from_c() {
     checks.sort();
     assert_eq!(
         checks.len(),
-        9,
-        "the memo's five checks, Basilisk's two extra cases, the bad-input check and the status names"
+        11,
+        "the memo's five checks, Basilisk's two extra cases, the bad-input, parameter-edit and overlap checks and the status names"
     );
 
     for source in &checks {
