@@ -336,69 +336,106 @@ struct AttitudeError {
 /// Eqs. (1)-(3) with the collinear cases of §1.2.3, for a sun heading `s` of norm `n`,
 /// `n2` = n² (in a range where its square is safe). Returns σ_B/R, the eigen-axis ê where
 /// one is commanded, and Φ.
+#[inline(always)]
+fn attitude_error(module: &Module, s: &Vector3<f64>, n: f64, n2: f64) -> Result<AttitudeError, UpdateError> {
+    let angles = angles_to_commanded_axis(s, &module.parameters.sHatBdyCmd, n, n2)?;
+    let phi = angles.phi;
+    if phi < module.parameters.smallAngle {
+        // §1.2.3, s ≈ ŝc: pointing is good enough, no correction.
+        return Ok(AttitudeError { sigma_BR: Vector3::zeros(), phi, sunMnvrVec: None });
+    }
+    let eHat = eigen_axis(module, s, &angles)?;
+    let sigma = eHat * angles.tan_quarter_phi(n); // eq. (3)
+    // For d ≥ 0, Φ ≤ π/2 and |σ| ≤ tan(π/8): only the d < 0 side can round past 1.
+    let sigma_BR = if angles.d < 0.0 { onto_principal_set(sigma) } else { sigma };
+    Ok(AttitudeError { sigma_BR, phi, sunMnvrVec: Some(eHat) })
+}
+
+/// The angle between s and ŝc, as the half-angle identities need it (see
+/// [`angles_to_commanded_axis`]).
+struct Angles {
+    /// d = s·ŝc = n cos Φ.
+    d: f64,
+    /// w = |s × ŝc| = n sin Φ.
+    w: f64,
+    /// Q = n + |d|.
+    q: f64,
+    /// Φ ∈ [0, π] (eq. 2).
+    phi: f64,
+    /// λ = ±n, the sign of d, for [`rotation_axis`].
+    lambda: f64,
+}
+
+impl Angles {
+    /// tan(Φ/4) = w/(Q + √(2nQ)) for d ≥ 0, Q/(w + √(2nQ)) for d < 0; at most 1 on [0, π],
+    /// the clamp only removes rounding.
+    #[inline(always)]
+    fn tan_quarter_phi(&self, n: f64) -> f64 {
+        let (numerator, rest_of_denominator) = if self.d >= 0.0 { (self.w, self.q) } else { (self.q, self.w) };
+        (numerator / (rest_of_denominator + sqrt(2.0 * n * self.q))).min(1.0)
+    }
+}
+
+/// Φ and the terms of the half-angle identities, for a sun heading `s` of norm `n` (`n2` =
+/// n²), after checking that ŝc is still the unit vector reset left (else
+/// [`UpdateError::CommandedAxis`]).
 ///
 /// With d = s·ŝc = n cos Φ, w = |s × ŝc| = n sin Φ and Q = n + |d| (never a cancellation),
 /// the half-angle identities give, on either side of Φ = π/2:
 /// tan(Φ/2) = w/Q and tan(Φ/4) = w/(Q + √(2nQ)) for d ≥ 0;
 /// cot(Φ/2) = w/Q and tan(Φ/4) = Q/(w + √(2nQ)) for d < 0.
 #[inline(always)]
-fn attitude_error(
-    module: &Module,
-    s: &Vector3<f64>,
-    n: f64,
-    n2: f64,
-) -> Result<AttitudeError, UpdateError> {
-    let p = &module.parameters;
-    let c = &p.sHatBdyCmd;
+fn angles_to_commanded_axis(s: &Vector3<f64>, c: &Vector3<f64>, n: f64, n2: f64) -> Result<Angles, UpdateError> {
     let d = s.dot(c);
     // s × ŝc, the numerator of eq. (1). Its rounding, about an ulp of n in each component,
-    // costs Φ and tan(Φ/4) no accuracy; the axis is computed more carefully below.
+    // costs Φ and tan(Φ/4) no accuracy; the axis is computed more carefully (`eigen_axis`).
     let cross = s.cross(c);
     let w2 = cross.norm_squared();
     let w = if w2 < TINY_NORM * TINY_NORM { norm_of_small(&cross) } else { sqrt(w2) };
     // |s × ŝc|² + (s·ŝc)² = |s|² |ŝc|²: a check, from values at hand, that ŝc is still the
-    // unit vector reset left (the tolerance covers the rounding of all three squares).
-    if !(0.0..=32.0 * f64::EPSILON * n2).contains(&(w2 + d * d - n2).abs()) {
+    // unit vector reset left.
+    if !(0.0..=UNIT_AXIS_IDENTITY_TOLERANCE * n2).contains(&(w2 + d * d - n2).abs()) {
         return Err(UpdateError::CommandedAxis);
     }
     // Eq. (2): β = 2 atan(w/Q) ∈ [0, π/2] is the angle from s to the nearer of ±ŝc.
     let q = n + d.abs();
     let beta = 2.0 * atan_of_ratio(w, q);
-    // Φ, the numerator and the rest of the denominator of tan(Φ/4) = w/(Q + √(2nQ)) or
-    // Q/(w + √(2nQ)), and λ = ±n for `rotation_axis`, on the side of π/2 that s is.
-    let (phi, t_numerator, t_denominator, lambda) =
-        if d >= 0.0 { (beta, w, q, n) } else { ((PI_HI - beta) + PI_LO, q, w, -n) };
+    let (phi, lambda) = if d >= 0.0 { (beta, n) } else { ((PI_HI - beta) + PI_LO, -n) };
+    Ok(Angles { d, w, q, phi, lambda })
+}
 
-    if phi < p.smallAngle {
-        // §1.2.3, s ≈ ŝc: pointing is good enough, no correction.
-        return Ok(AttitudeError { sigma_BR: Vector3::zeros(), phi, sunMnvrVec: None });
-    }
-    // tan(Φ/4) ≤ 1 on [0, π]; the clamp only removes rounding.
-    let t = (t_numerator / (t_denominator + sqrt(2.0 * n * q))).min(1.0);
-    let eHat = if PI - phi < p.smallAngle {
+/// Relative tolerance of the identity |s × ŝc|² + (s·ŝc)² = |s|² for a unit ŝc: it covers
+/// the rounding of all three squares.
+const UNIT_AXIS_IDENTITY_TOLERANCE: f64 = 32.0 * f64::EPSILON;
+
+/// The eigen-axis ê of eq. (1) for s outside `smallAngle` of ŝc: the fixed axis of eqs.
+/// (8)-(9) within `smallAngle` of −ŝc or exactly opposite, zero where s × ŝc is zero on the
+/// ŝc side (s along ŝc to rounding: Φ = 0, no axis, so σ = 0), else the accurate form for
+/// the distance of s from −ŝc.
+#[inline(always)]
+fn eigen_axis(module: &Module, s: &Vector3<f64>, angles: &Angles) -> Result<Vector3<f64>, UpdateError> {
+    let c = &module.parameters.sHatBdyCmd;
+    let n = angles.lambda.abs();
+    if PI - angles.phi < module.parameters.smallAngle {
         // §1.2.3, s ≈ −ŝc: ê is the fixed axis of eqs. (8)-(9).
-        checked_eHat180(module)?
-    } else if w >= NEAR_OPPOSITION * n {
-        rotation_axis(s, c, lambda)
-    } else if d >= 0.0 {
-        if w == 0.0 {
-            // s × ŝc is zero (s along ŝc to rounding): Φ = 0 and no axis is defined; σ = 0.
-            return Ok(AttitudeError { sigma_BR: Vector3::zeros(), phi, sunMnvrVec: Some(Vector3::zeros()) });
+        checked_eHat180(module)
+    } else if angles.w >= NEAR_OPPOSITION * n {
+        Ok(rotation_axis(s, c, angles.lambda))
+    } else if angles.d >= 0.0 {
+        if angles.w == 0.0 {
+            Ok(Vector3::zeros())
+        } else {
+            Ok(rotation_axis(s, c, n))
         }
-        rotation_axis(s, c, n)
     } else {
         // Within about 1e-14 rad of −ŝc even `rotation_axis` is not accurate enough.
         match axis_near_opposition(s, c) {
-            Some(axis) => axis,
+            Some(axis) => Ok(axis),
             // Exactly opposite: no axis from eq. (1); eqs. (8)-(9) give it, whatever
             // smallAngle is.
-            None => checked_eHat180(module)?,
+            None => checked_eHat180(module),
         }
-    };
-    let sigma = eHat * t; // eq. (3)
-    // For d ≥ 0, Φ ≤ π/2 and |σ| ≤ tan(π/8): only the d < 0 side can round past 1.
-    let sigma_BR = if d < 0.0 { onto_principal_set(sigma) } else { sigma };
-    Ok(AttitudeError { sigma_BR, phi, sunMnvrVec: Some(eHat) })
+    }
 }
 
 /// Eq. (1), ê = s × ŝc / |s × ŝc|, for s not within `NEAR_OPPOSITION` of −ŝc nor exactly
@@ -450,11 +487,15 @@ fn axis_near_opposition(s: &Vector3<f64>, c: &Vector3<f64>) -> Option<Vector3<f6
     (norm != 0.0).then(|| unit_vector(&accurate, norm))
 }
 
+/// How far |eHat180_B|² may be from 1, and eHat180_B·ŝc from 0: a few roundings of the
+/// normalisation in eqs. (8)-(9) and of the check itself.
+const EHAT180_TOLERANCE: f64 = 8.0 * f64::EPSILON;
+
 /// `eHat180_B`, if it is still the unit vector perpendicular to ŝc that eqs. (8)-(9) gave.
 #[inline(always)]
 fn checked_eHat180(module: &Module) -> Result<Vector3<f64>, UpdateError> {
     let e = module.eHat180_B;
-    let tolerance = 8.0 * f64::EPSILON;
+    let tolerance = EHAT180_TOLERANCE;
     if (e.norm_squared() - 1.0).abs() <= tolerance && e.dot(&module.parameters.sHatBdyCmd).abs() <= tolerance {
         Ok(e)
     } else {
@@ -507,6 +548,11 @@ const TWO_POW_52: f64 = 4503599627370496.0;
 const PI_HI: f64 = PI;
 const PI_LO: f64 = 1.2246467991473532e-16;
 
+/// The low mantissa bits of 16 y/x + 2⁵² that hold the integer k (≤ 16 + rounding: 5 bits).
+const NEAREST_SIXTEENTH_MASK: u64 = 31;
+/// The last index of `ATAN_SIXTEENTHS` (k = 16, atan(1)).
+const ATAN_TABLE_LAST: usize = ATAN_SIXTEENTHS.len() - 1;
+
 /// atan(k/16) for k = 0..=16, each as the sum of two doubles (from 50-digit arithmetic).
 const ATAN_SIXTEENTHS: [(f64, f64); 17] = [
     (0.0, 0.0),
@@ -539,9 +585,9 @@ fn atan_of_ratio(y: f64, x: f64) -> f64 {
     // k is the integer nearest 16 y/x, read off the low bits of 16 y/x + 2⁵² (where doubles
     // are 1 apart, so the addition rounds to an integer) rather than by a float-to-integer
     // conversion, which Rust saturates at some cost. It is at most 16 for y ≤ x (1 + a few
-    // ulps); min(16) keeps the index in the table whatever the input.
+    // ulps); the clamp to the last entry keeps the index in the table whatever the input.
     let q = y / x;
-    let k = (((16.0 * q + TWO_POW_52).to_bits() & 31) as usize).min(16);
+    let k = (((16.0 * q + TWO_POW_52).to_bits() & NEAREST_SIXTEENTH_MASK) as usize).min(ATAN_TABLE_LAST);
     // For k = 0 (y/x < 1/32, the whole of the aligned branch) r is y/x itself.
     let r = if k == 0 {
         q

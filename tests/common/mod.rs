@@ -19,13 +19,16 @@ use crate::core_crate::guidance::{Parameters, ResetError};
 /// Unit roundoff of `f64`.
 pub const U: f64 = f64::EPSILON / 2.0;
 
+/// The fixed proptest seed: "SSPR" in ASCII.
+const DEFAULT_SEED: u64 = 0x5353_5052;
+
 /// Cases per property: a few thousand, fixed so every run does the same amount of work,
 /// from a fixed seed so every run draws the same cases (a failure in CI replays locally).
 /// `PROPTEST_CASES` raises the count and `PROPTEST_RNG_SEED` picks other cases for a longer
 /// local run.
 pub fn runner(default_cases: u32) -> TestRunner {
     let cases = std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(default_cases);
-    let seed = std::env::var("PROPTEST_RNG_SEED").ok().and_then(|v| v.parse().ok()).unwrap_or(0x5353_5052);
+    let seed = std::env::var("PROPTEST_RNG_SEED").ok().and_then(|v| v.parse().ok()).unwrap_or(DEFAULT_SEED);
     TestRunner::new(Config { cases, failure_persistence: None, rng_seed: RngSeed::Fixed(seed), ..Config::default() })
 }
 
