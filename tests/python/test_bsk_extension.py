@@ -376,23 +376,33 @@ def test_nonfinite_sun_heading_publishes_the_no_sun_guidance(capfd, bad):
     assert log.count("succeeds again (after SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR)") == 2, log
 
 
-def test_an_axis_edited_to_an_invalid_value_warns_that_a_reset_is_needed(capfd):
-    """sHatBdyCmd edited in place mid-run to an axis the library cannot use: the update is
-    refused, the output held, and the one warning says to Reset after fixing sHatBdyCmd.
-    Verifies: SSP-BSK-7"""
+def test_parameters_take_effect_as_the_library_rule_says(capfd):
+    """The library's parameter rule in the extension: sHatBdyCmd edited mid-run waits for the
+    next Reset (the updates keep the reset's axis, with no warning), a tuning parameter
+    (minUnitMag) takes effect at the next step, and Reset applies the new axis.
+    Verifies: SSP-BSK-12"""
     sim = Simulation(NOMINAL, kinds=("extension",))
     module = sim.modules["extension"]
     sim.start()
     sim.write((1.0, 0.0, 0.0))
     sim.step()
+    before = sim.output("extension")
+    assert before["sigma_BR"] != (0.0, 0.0, 0.0)
+    assert math.isclose(module.sunAngleErr, math.pi / 2)
     capfd.readouterr()
-    module.sHatBdyCmd = [0.0, 0.0, 0.01]
-    for _ in range(3):
-        sim.step()
-    warnings = [line for line in capfd.readouterr().out.splitlines() if "BSK_WARNING" in line]
-    assert len(warnings) == 1, warnings
-    assert "SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS" in warnings[0] and "Reset after fixing sHatBdyCmd" in warnings[0]
-    assert module.attGuidanceOutMsg.header.timeWritten == 0
+    module.sHatBdyCmd = [1.0, 0.0, 0.0]
+    sim.step()
+    assert sim.output("extension") == before
+    assert not [line for line in capfd.readouterr().out.splitlines() if "BSK_WARNING" in line]
+    module.minUnitMag = 2.0
+    sim.step()
+    assert sim.output("extension")["sigma_BR"] == (0.0, 0.0, 0.0)
+    assert math.isclose(module.sunAngleErr, math.pi / 2)
+    module.minUnitMag = 0.0
+    module.Reset(sim.steps * STEP)
+    sim.step()
+    assert module.sunAngleErr == 0.0
+    assert list(module.sHatBdyCmd) == [1.0, 0.0, 0.0]
 
 
 @pytest.mark.parametrize("case, parameters, s", [
