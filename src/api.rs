@@ -37,11 +37,7 @@ impl SunSafePoint {
     /// assert_eq!(SunSafePoint::new(too_short), Err(ResetError::CommandedAxis));
     /// ```
     pub fn new(parameters: Parameters) -> Result<Self, ResetError> {
-        Ok(SunSafePoint {
-            module: guidance::reset(&parameters)?,
-            sunAngleErr: 0.0,
-            sunMnvrVec: Vector3::zeros(),
-        })
+        Ok(SunSafePoint { module: guidance::reset(&parameters)?, sunAngleErr: 0.0, sunMnvrVec: Vector3::zeros() })
     }
 
     /// One guidance update from the sun heading `sun` and the body rate `omega_BN_B`
@@ -149,13 +145,7 @@ impl Parameters {
     /// Parameters for the commanded axis `sHatBdyCmd`, everything else at Basilisk's
     /// defaults (zero).
     pub fn new(sHatBdyCmd: Vector3<f64>) -> Self {
-        Parameters {
-            sHatBdyCmd,
-            minUnitMag: 0.0,
-            smallAngle: 0.0,
-            omega_RN_B: Vector3::zeros(),
-            sunAxisSpinRate: 0.0,
-        }
+        Parameters { sHatBdyCmd, minUnitMag: 0.0, smallAngle: 0.0, omega_RN_B: Vector3::zeros(), sunAxisSpinRate: 0.0 }
     }
 }
 
@@ -193,7 +183,10 @@ mod tests {
     #[test]
     fn errors_describe_their_reason() {
         let descriptions = [
-            (Box::new(ResetError::CommandedAxis) as Box<dyn std::error::Error>, "sHatBdyCmd is non-finite or shorter than 0.1"),
+            (
+                Box::new(ResetError::CommandedAxis) as Box<dyn std::error::Error>,
+                "sHatBdyCmd is non-finite or shorter than 0.1",
+            ),
             (Box::new(ResetError::Parameter), "a parameter is non-finite, or a threshold is negative"),
             (Box::new(UpdateError::BodyRate), "the body rate has a NaN or infinite component"),
             (Box::new(UpdateError::Output), "the guidance would not be finite"),

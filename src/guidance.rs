@@ -203,10 +203,7 @@ pub fn reset(parameters: &Parameters) -> Result<Module, ResetError> {
     }
     check_tuning(parameters)?;
     let sHatBdyCmd = scaled / norm;
-    Ok(Module {
-        parameters: Parameters { sHatBdyCmd, ..*parameters },
-        eHat180_B: eigen_axis_180(&sHatBdyCmd),
-    })
+    Ok(Module { parameters: Parameters { sHatBdyCmd, ..*parameters }, eHat180_B: eigen_axis_180(&sHatBdyCmd) })
 }
 
 /// Thresholds non-negative and finite, rates finite.
@@ -228,11 +225,7 @@ fn valid_threshold(x: f64) -> bool {
 /// Memo eqs. (8)-(9): ê180 = ŝc × b1 normalised, or ŝc × b2 where ŝc is close to b1.
 fn eigen_axis_180(sHatBdyCmd: &Vector3<f64>) -> Vector3<f64> {
     let with_b1 = sHatBdyCmd.cross(&Vector3::x());
-    let e = if with_b1.norm() < EHAT180_MIN_CROSS_NORM {
-        sHatBdyCmd.cross(&Vector3::y())
-    } else {
-        with_b1
-    };
+    let e = if with_b1.norm() < EHAT180_MIN_CROSS_NORM { sHatBdyCmd.cross(&Vector3::y()) } else { with_b1 };
     e / e.norm()
 }
 
@@ -260,8 +253,13 @@ pub fn update(module: &Module, sun: &Vector3<f64>, omega_BN_B: &Vector3<f64>) ->
         Some((s, n2, min_norm)) if sqrt(n2) > min_norm => {
             let n = sqrt(n2);
             // A refusal of the axes comes after one of the body rate, as for any input.
-            let attitude = attitude_error(module, &s, n, n2)
-                .map_err(|error| if all_finite(&[omega_BN_B]) { error } else { UpdateError::BodyRate })?;
+            let attitude = attitude_error(module, &s, n, n2).map_err(|error| {
+                if all_finite(&[omega_BN_B]) {
+                    error
+                } else {
+                    UpdateError::BodyRate
+                }
+            })?;
             // Eq. (4): ω_R/N = ŝ θ̇, about the unit sun heading ŝ = s/|s| (its components, each
             // a correctly rounded quotient, are at most 1, so ω_R/N is finite for any finite θ̇);
             // zero, without a division, in the default case of no spin.
@@ -313,12 +311,7 @@ fn scale_of_sun(sun: &Vector3<f64>) -> Option<f64> {
 /// Eqs. (5)-(7): ω_B/R = ω_B/N − ω_R/N, and dω_R/N = 0 (eq. 6).
 #[inline(always)]
 fn rate_errors(sigma_BR: Vector3<f64>, omega_BN_B: &Vector3<f64>, omega_RN_B: Vector3<f64>) -> Guidance {
-    Guidance {
-        sigma_BR,
-        omega_BR_B: omega_BN_B - omega_RN_B,
-        omega_RN_B,
-        domega_RN_B: Vector3::zeros(),
-    }
+    Guidance { sigma_BR, omega_BR_B: omega_BN_B - omega_RN_B, omega_RN_B, domega_RN_B: Vector3::zeros() }
 }
 
 /// What eqs. (1)-(3) give (the names of the telemetry in brackets).
@@ -346,7 +339,7 @@ fn attitude_error(module: &Module, s: &Vector3<f64>, n: f64, n2: f64) -> Result<
     }
     let eHat = eigen_axis(module, s, &angles)?;
     let sigma = eHat * angles.tan_quarter_phi(n); // eq. (3)
-    // For d ≥ 0, Φ ≤ π/2 and |σ| ≤ tan(π/8): only the d < 0 side can round past 1.
+                                                  // For d ≥ 0, Φ ≤ π/2 and |σ| ≤ tan(π/8): only the d < 0 side can round past 1.
     let sigma_BR = if angles.d < 0.0 { onto_principal_set(sigma) } else { sigma };
     Ok(AttitudeError { sigma_BR, phi, sunMnvrVec: Some(eHat) })
 }
@@ -762,7 +755,11 @@ mod tests {
         let significant_bits = |x: f64| {
             let (m, _) = mantissa_exponent(x);
             let m = m.unsigned_abs();
-            if m == 0 { 0 } else { 128 - m.leading_zeros() }
+            if m == 0 {
+                0
+            } else {
+                128 - m.leading_zeros()
+            }
         };
         let mut state = 0x2545_F491_4F6C_DD1Du64;
         let all_ones = f64::from_bits(0x3FFF_FFFF_FFFF_FFFF);
@@ -786,7 +783,8 @@ mod tests {
             let c = Vector3::new(draw(&mut state) - 0.5, draw(&mut state) - 0.5, draw(&mut state) - 0.5).normalize();
             let side = if case % 2 == 0 { -1.0 } else { 1.0 };
             let angle = 10f64.powf(-14.0 + 14.0 * draw(&mut state)).min(1.5);
-            let perpendicular = c.cross(&Vector3::new(draw(&mut state), draw(&mut state), draw(&mut state))).normalize();
+            let perpendicular =
+                c.cross(&Vector3::new(draw(&mut state), draw(&mut state), draw(&mut state))).normalize();
             let size = 2f64.powf(64.0 * draw(&mut state) - 32.0);
             let s = (c * (side * angle.cos()) + perpendicular * angle.sin()) * size;
             let n = s.norm();
@@ -844,7 +842,10 @@ mod tests {
         assert_eq!(u.sunAngleErr, Some(PI));
         for edited in [Vector3::new(0.0, 2.0, 0.0), Vector3::z(), Vector3::new(0.0, f64::NAN, 0.0)] {
             let module = Module { parameters: good.parameters, eHat180_B: edited };
-            assert_eq!(update(&module, &Vector3::new(0.0, 0.0, -3.0), &Vector3::zeros()), Err(UpdateError::CommandedAxis));
+            assert_eq!(
+                update(&module, &Vector3::new(0.0, 0.0, -3.0), &Vector3::zeros()),
+                Err(UpdateError::CommandedAxis)
+            );
         }
     }
 

@@ -49,7 +49,6 @@
 #![deny(missing_docs)]
 // No std, no alloc: the library needs only `core` (its unit tests use std).
 #![cfg_attr(not(test), no_std)]
-
 #![forbid(unsafe_code)]
 
 pub mod api;

@@ -50,7 +50,8 @@ fn core_sources_hold_no_c_interface_and_no_unsafe() {
 /// Verifies: SSP-BLD-7
 #[test]
 fn core_manifest_depends_on_no_c_crate() {
-    let manifest = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml")).expect("read Cargo.toml");
+    let manifest =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml")).expect("read Cargo.toml");
     for line in manifest.lines().map(code_of_toml) {
         for c_crate in ["sunsafepoint-c-runtime", "sunsafepoint-ffi", "sunsafepoint-capi"] {
             assert!(!line.contains(c_crate), "Cargo.toml depends on {c_crate}: {line}");
@@ -66,7 +67,14 @@ fn code_of_toml(line: &str) -> &str {
 /// Verifies: SSP-BLD-7
 #[test]
 fn the_scan_finds_each_forbidden_item() {
-    for code in ["unsafe { x }", "#[no_mangle]", "#[repr(C)]", "pub extern \"C\" fn f() {}", "use core::ffi::CStr;", "let p: *const c_char;"] {
+    for code in [
+        "unsafe { x }",
+        "#[no_mangle]",
+        "#[repr(C)]",
+        "pub extern \"C\" fn f() {}",
+        "use core::ffi::CStr;",
+        "let p: *const c_char;",
+    ] {
         assert_eq!(violations(code).len(), 1, "{code}");
         assert!(violations(&format!("// {code}")).is_empty(), "{code} in a comment");
     }

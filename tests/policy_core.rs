@@ -152,11 +152,7 @@ fn check_update((p, sun, rate): (Parameters, Vector3<f64>, Vector3<f64>), tally:
     match got {
         Err(error) => {
             ensure(api_state(&api) == before, || "a refused update changed the module".into())?;
-            let want = if !finite(&rate) {
-                UpdateError::BodyRate
-            } else {
-                UpdateError::Output
-            };
+            let want = if !finite(&rate) { UpdateError::BodyRate } else { UpdateError::Output };
             ensure(error == want, || format!("refused with {error:?}, the policy says {want:?}"))?;
             if error == UpdateError::Output {
                 let no_sun_overflows = !finite(&(rate - q.omega_RN_B));
@@ -611,7 +607,8 @@ fn rotation_strategy_gives_rotations() {
 /// Verifies: SSP-SM-1, SSP-SM-2, SSP-SM-3
 #[test]
 fn nonfinite_sun_heading_gives_the_no_sun_guidance() {
-    let parameters = Parameters { omega_RN_B: Vector3::new(0.0, 0.0, 0.1), minUnitMag: 0.1, ..Parameters::new(Vector3::z()) };
+    let parameters =
+        Parameters { omega_RN_B: Vector3::new(0.0, 0.0, 0.1), minUnitMag: 0.1, ..Parameters::new(Vector3::z()) };
     let module = guidance::reset(&parameters).unwrap();
     let rate = Vector3::new(0.01, 0.5, -0.2);
     let short = guidance::update(&module, &Vector3::new(0.05, 0.0, 0.0), &rate).unwrap();
@@ -635,7 +632,10 @@ fn nonfinite_sun_heading_gives_the_no_sun_guidance() {
                 assert_eq!(guidance_bits(&u.guidance), guidance_bits(&short.guidance), "{sun:?}");
                 assert_eq!((u.sunAngleErr, u.sunMnvrVec), (None, None));
                 let out = api.update(&sun, &rate).unwrap();
-                assert_eq!((guidance_bits(&out.guidance), out.sun), (guidance_bits(&short.guidance), SunHeading::NotFinite));
+                assert_eq!(
+                    (guidance_bits(&out.guidance), out.sun),
+                    (guidance_bits(&short.guidance), SunHeading::NotFinite)
+                );
                 assert_eq!(api_state(&api), telemetry, "the telemetry changed");
                 let mut nan_rate = rate;
                 nan_rate[component] = bad;
@@ -645,7 +645,8 @@ fn nonfinite_sun_heading_gives_the_no_sun_guidance() {
         }
     }
     let overflowing =
-        guidance::reset(&Parameters { omega_RN_B: Vector3::new(-f64::MAX, 0.0, 0.0), ..Parameters::new(Vector3::z()) }).unwrap();
+        guidance::reset(&Parameters { omega_RN_B: Vector3::new(-f64::MAX, 0.0, 0.0), ..Parameters::new(Vector3::z()) })
+            .unwrap();
     let nan = Vector3::new(f64::NAN, 0.0, 0.0);
     assert_eq!(guidance::update(&overflowing, &nan, &Vector3::new(f64::MAX, 0.0, 0.0)), Err(UpdateError::Output));
     assert!(!SunHeading::NotFinite.is_used() && !SunHeading::BelowMinUnitMag.is_used() && SunHeading::Used.is_used());

@@ -46,9 +46,7 @@ impl Layout {
 
 /// Draws the figure for a run of `scenario`.
 pub fn render(scenario: &Scenario, samples: &[Sample]) -> (Canvas, Layout) {
-    let layout = Layout {
-        t_end: samples.last().map_or(1.0, |s| s.t.max(1e-9)),
-    };
+    let layout = Layout { t_end: samples.last().map_or(1.0, |s| s.t.max(1e-9)) };
     let mut c = Canvas::new(Layout::SIZE.0, Layout::SIZE.1, WHITE);
     c.text(
         WIDTH as f64 / 2.0,
@@ -68,10 +66,7 @@ pub fn render(scenario: &Scenario, samples: &[Sample]) -> (Canvas, Layout) {
     c.text(WIDTH as f64 / 2.0, 46.0, &subtitle, TEXT, Align::Center, GREY);
 
     let has_eclipse = scenario.eclipse_end > scenario.eclipse_start && scenario.eclipse_start < layout.t_end;
-    let band = (
-        layout.x(scenario.eclipse_start.min(layout.t_end)),
-        layout.x(scenario.eclipse_end.min(layout.t_end)),
-    );
+    let band = (layout.x(scenario.eclipse_start.min(layout.t_end)), layout.x(scenario.eclipse_end.min(layout.t_end)));
     for (y0, y1) in layout.panels() {
         if has_eclipse {
             c.fill_rect(band.0, y0, band.1, y1, ECLIPSE);
@@ -82,11 +77,7 @@ pub fn render(scenario: &Scenario, samples: &[Sample]) -> (Canvas, Layout) {
     // Top: sun angle error [deg], log scale from the decade of the smallest error
     // (0.001 to 0.1) up to 200°.
     let (y0, y1) = TOP_PANEL;
-    let smallest = samples
-        .iter()
-        .map(|s| s.sun_angle.to_degrees())
-        .filter(|&e| e > 0.0)
-        .fold(1.0, f64::min);
+    let smallest = samples.iter().map(|s| s.sun_angle.to_degrees()).filter(|&e| e > 0.0).fold(1.0, f64::min);
     let low = 10f64.powf(smallest.log10().floor()).clamp(1e-3, 0.1);
     let (lo, hi) = (low.log10(), 200f64.log10());
     let y_err = |deg: f64| y1 - (y1 - y0) * ((deg.max(low).log10() - lo) / (hi - lo));
@@ -107,17 +98,11 @@ pub fn render(scenario: &Scenario, samples: &[Sample]) -> (Canvas, Layout) {
     }
     let threshold = y_err(POINTED.to_degrees());
     c.dashed_hline(LEFT, RIGHT, threshold, 8.0, 1.5, THRESHOLD);
-    let error: Vec<(f64, f64)> = samples
-        .iter()
-        .map(|s| (layout.x(s.t), y_err(s.sun_angle.to_degrees())))
-        .collect();
+    let error: Vec<(f64, f64)> = samples.iter().map(|s| (layout.x(s.t), y_err(s.sun_angle.to_degrees()))).collect();
     c.polyline(&error, 2.0, ERROR);
     c.stroke_rect(LEFT, y0, RIGHT, y1, 1.5, BLACK);
     c.text_up(16.0, (y0 + y1) / 2.0, "sun angle error [°]", TEXT, BLACK);
-    let mut entries = vec![
-        (Key::Line(ERROR), "angle between b3 and the sun"),
-        (Key::Dash(THRESHOLD), "1°"),
-    ];
+    let mut entries = vec![(Key::Line(ERROR), "angle between b3 and the sun"), (Key::Dash(THRESHOLD), "1°")];
     if has_eclipse {
         entries.push((Key::Band(ECLIPSE), "eclipse: no sun heading"));
     }
@@ -127,9 +112,8 @@ pub fn render(scenario: &Scenario, samples: &[Sample]) -> (Canvas, Layout) {
     let (y0, y1) = BOTTOM_PANEL;
     let search: Vec<f64> = scenario.omega_RN_B.iter().map(|w| w.to_degrees()).collect();
     let rates = samples.iter().flat_map(|s| s.omega_BN_B.iter().map(|w| w.to_degrees()));
-    let (mut r_lo, mut r_hi) = rates
-        .chain(search.iter().copied())
-        .fold((0.0f64, 0.0f64), |(a, b), v| (a.min(v), b.max(v)));
+    let (mut r_lo, mut r_hi) =
+        rates.chain(search.iter().copied()).fold((0.0f64, 0.0f64), |(a, b), v| (a.min(v), b.max(v)));
     let pad = 0.08 * (r_hi - r_lo).max(1e-6);
     (r_lo, r_hi) = (r_lo - pad, r_hi + pad);
     let y_rate = |v: f64| y1 - (y1 - y0) * (v - r_lo) / (r_hi - r_lo);
@@ -138,14 +122,7 @@ pub fn render(scenario: &Scenario, samples: &[Sample]) -> (Canvas, Layout) {
     while k as f64 * step <= r_hi {
         let v = k as f64 * step;
         let y = y_rate(v);
-        c.line(
-            LEFT,
-            y,
-            RIGHT,
-            y,
-            if k == 0 { 1.5 } else { 1.0 },
-            if k == 0 { GREY } else { GRID },
-        );
+        c.line(LEFT, y, RIGHT, y, if k == 0 { 1.5 } else { 1.0 }, if k == 0 { GREY } else { GRID });
         c.line(LEFT - 8.0, y, LEFT, y, 1.5, BLACK);
         c.text(LEFT - 12.0, y - 7.0, &format_tick(v, step), TEXT, Align::Right, BLACK);
         k += 1;
@@ -163,23 +140,14 @@ pub fn render(scenario: &Scenario, samples: &[Sample]) -> (Canvas, Layout) {
         }
     }
     for (axis, &color) in RATES.iter().enumerate() {
-        let line: Vec<(f64, f64)> = samples
-            .iter()
-            .map(|s| (layout.x(s.t), y_rate(s.omega_BN_B[axis].to_degrees())))
-            .collect();
+        let line: Vec<(f64, f64)> =
+            samples.iter().map(|s| (layout.x(s.t), y_rate(s.omega_BN_B[axis].to_degrees()))).collect();
         c.polyline(&line, 2.0, color);
     }
     c.stroke_rect(LEFT, y0, RIGHT, y1, 1.5, BLACK);
     c.text_up(16.0, (y0 + y1) / 2.0, "body rate ω_B/N [°/s]", TEXT, BLACK);
-    let search_label = format!(
-        "search rate, {:.2}°/s",
-        search.iter().map(|w| w * w).sum::<f64>().sqrt()
-    );
-    let mut entries = vec![
-        (Key::Line(RATES[0]), "ω1"),
-        (Key::Line(RATES[1]), "ω2"),
-        (Key::Line(RATES[2]), "ω3"),
-    ];
+    let search_label = format!("search rate, {:.2}°/s", search.iter().map(|w| w * w).sum::<f64>().sqrt());
+    let mut entries = vec![(Key::Line(RATES[0]), "ω1"), (Key::Line(RATES[1]), "ω2"), (Key::Line(RATES[2]), "ω3")];
     if has_eclipse && search.iter().any(|&w| w != 0.0) {
         entries.push((Key::Dash(GREY), &search_label));
     }
@@ -188,14 +156,7 @@ pub fn render(scenario: &Scenario, samples: &[Sample]) -> (Canvas, Layout) {
         c.text((band.0 + band.1) / 2.0, y0 + 10.0, "eclipse", TEXT, Align::Center, GREY);
     }
 
-    c.text(
-        (LEFT + RIGHT) / 2.0,
-        BOTTOM_PANEL.1 + 40.0,
-        "time [s]",
-        TEXT,
-        Align::Center,
-        BLACK,
-    );
+    c.text((LEFT + RIGHT) / 2.0, BOTTOM_PANEL.1 + 40.0, "time [s]", TEXT, Align::Center, BLACK);
     (c, layout)
 }
 
@@ -240,10 +201,7 @@ fn legend(c: &mut Canvas, y: f64, entries: &[(Key, &str)]) {
 fn nice_step(range: f64, count: f64) -> f64 {
     let raw = range / count;
     let magnitude = 10f64.powf(raw.log10().floor());
-    let step = [1.0, 2.0, 5.0, 10.0]
-        .into_iter()
-        .find(|m| m * magnitude >= raw)
-        .unwrap_or(10.0);
+    let step = [1.0, 2.0, 5.0, 10.0].into_iter().find(|m| m * magnitude >= raw).unwrap_or(10.0);
     step * magnitude
 }
 

@@ -75,10 +75,8 @@ fn main() -> ExitCode {
         return ExitCode::FAILURE;
     }
     let (canvas, _) = figure::render(scenario, &samples);
-    let written = canvas
-        .png()
-        .map_err(|e| e.to_string())
-        .and_then(|b| std::fs::write(&png, b).map_err(|e| e.to_string()));
+    let written =
+        canvas.png().map_err(|e| e.to_string()).and_then(|b| std::fs::write(&png, b).map_err(|e| e.to_string()));
     if let Err(error) = written {
         eprintln!("safe_mode: cannot write {}: {error}", png.display());
         return ExitCode::FAILURE;
@@ -96,14 +94,10 @@ fn summary_line(s: &Scenario, summary: &Summary) -> String {
     };
     let eclipse = if s.eclipse_end > s.eclipse_start && s.eclipse_start < s.duration {
         match summary.reconvergence {
-            Some(t) => format!(
-                "; eclipse {:.0}-{:.0} s, within 1° again {t:.1} s after it",
-                s.eclipse_start, s.eclipse_end
-            ),
-            None => format!(
-                "; eclipse {:.0}-{:.0} s, not within 1° again by the end",
-                s.eclipse_start, s.eclipse_end
-            ),
+            Some(t) => {
+                format!("; eclipse {:.0}-{:.0} s, within 1° again {t:.1} s after it", s.eclipse_start, s.eclipse_end)
+            }
+            None => format!("; eclipse {:.0}-{:.0} s, not within 1° again by the end", s.eclipse_start, s.eclipse_end),
         }
     } else {
         String::new()
@@ -119,27 +113,14 @@ fn write_csv(path: &Path, scenario: &Scenario, samples: &[Sample], interval: f64
     let every = ((interval / scenario.step).round() as usize).max(1);
     let mut out = std::io::BufWriter::new(std::fs::File::create(path)?);
     write!(out, "t_s,mode,sun_angle_deg,sunAngleErr_deg")?;
-    for name in [
-        "omega_BN_B",
-        "sigma_BR",
-        "omega_BR_B",
-        "omega_RN_B",
-        "domega_RN_B",
-        "torque_Nm",
-    ] {
+    for name in ["omega_BN_B", "sigma_BR", "omega_BR_B", "omega_RN_B", "domega_RN_B", "torque_Nm"] {
         write!(out, ",{name}_1,{name}_2,{name}_3")?;
     }
     writeln!(out)?;
     for s in samples.iter().step_by(every) {
         let g = &s.guidance;
         let mode = if s.eclipse { "search" } else { "sun" };
-        write!(
-            out,
-            "{:.3},{mode},{:.6e},{:.6e}",
-            s.t,
-            s.sun_angle.to_degrees(),
-            s.sunAngleErr.to_degrees()
-        )?;
+        write!(out, "{:.3},{mode},{:.6e},{:.6e}", s.t, s.sun_angle.to_degrees(), s.sunAngleErr.to_degrees())?;
         let torque: [f64; 3] = s.torque.into();
         let omega: [f64; 3] = s.omega_BN_B.into();
         for v in [omega, g.sigma_BR, g.omega_BR_B, g.omega_RN_B, g.domega_RN_B, torque] {
@@ -182,11 +163,7 @@ fn parse(mut args: impl Iterator<Item = String>) -> Result<Option<Options>, Stri
         }
         let value = args.next().ok_or_else(|| format!("{flag} needs a value"))?;
         let number = || {
-            value
-                .parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| format!("{flag}: not a number: {value}"))
+            value.parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| format!("{flag}: not a number: {value}"))
         };
         match flag.as_str() {
             "--duration" => s.duration = number()?,
@@ -200,11 +177,7 @@ fn parse(mut args: impl Iterator<Item = String>) -> Result<Option<Options>, Stri
             "--search-rate" => s.omega_RN_B = [number()?, 0.0, 0.0],
             "--spin" => s.sunAxisSpinRate = number()?,
             "--noise" => s.sun_sensor_noise = number()?,
-            "--seed" => {
-                s.seed = value
-                    .parse()
-                    .map_err(|_| format!("{flag}: not an unsigned integer: {value}"))?
-            }
+            "--seed" => s.seed = value.parse().map_err(|_| format!("{flag}: not an unsigned integer: {value}"))?,
             "--csv-interval" => csv_interval = number()?,
             _ => return Err(format!("unknown option {flag}")),
         }
@@ -226,11 +199,7 @@ fn parse(mut args: impl Iterator<Item = String>) -> Result<Option<Options>, Stri
     if csv_interval <= 0.0 {
         return Err("need --csv-interval > 0".into());
     }
-    Ok(Some(Options {
-        scenario: s,
-        out_dir,
-        csv_interval,
-    }))
+    Ok(Some(Options { scenario: s, out_dir, csv_interval }))
 }
 
 #[cfg(test)]

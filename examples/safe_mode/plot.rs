@@ -150,11 +150,7 @@ impl Canvas {
     /// A `width` x `height` canvas filled with `background`.
     pub fn new(width: usize, height: usize, background: Color) -> Self {
         let n = width * height * SUPERSAMPLING * SUPERSAMPLING;
-        Canvas {
-            width,
-            height,
-            pixels: vec![background; n],
-        }
+        Canvas { width, height, pixels: vec![background; n] }
     }
 
     fn grid_width(&self) -> usize {
@@ -205,11 +201,7 @@ impl Canvas {
         for j in j0..j1 {
             for i in i0..i1 {
                 let (px, py) = (i as f64 + 0.5 - ax, j as f64 + 0.5 - ay);
-                let along = if length2 > 0.0 {
-                    ((px * dx + py * dy) / length2).clamp(0.0, 1.0)
-                } else {
-                    0.0
-                };
+                let along = if length2 > 0.0 { ((px * dx + py * dy) / length2).clamp(0.0, 1.0) } else { 0.0 };
                 let (ex, ey) = (px - along * dx, py - along * dy);
                 if ex * ex + ey * ey <= r * r {
                     self.pixels[j * gw + i] = color;
@@ -229,14 +221,7 @@ impl Canvas {
                 last = p;
             }
         }
-        self.line(
-            last.0,
-            last.1,
-            points[points.len() - 1].0,
-            points[points.len() - 1].1,
-            width,
-            color,
-        );
+        self.line(last.0, last.1, points[points.len() - 1].0, points[points.len() - 1].1, width, color);
     }
 
     /// A horizontal dashed stroke from x0 to x1 at height y.
@@ -273,9 +258,7 @@ impl Canvas {
     /// vertically on `y`, with the top of its capitals at `x`.
     pub fn text_up(&mut self, x: f64, y: f64, text: &str, scale: f64, color: Color) {
         let bottom = y + Self::text_width(text, scale) / 2.0;
-        self.glyphs(text, scale, color, |col, row| {
-            (x + row * scale, bottom - (col + 1.0) * scale)
-        });
+        self.glyphs(text, scale, color, |col, row| (x + row * scale, bottom - (col + 1.0) * scale));
     }
 
     /// Fills one `scale` square per set font pixel; `place` maps the pixel's column (from

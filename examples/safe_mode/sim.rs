@@ -134,10 +134,7 @@ pub fn run(scenario: &Scenario) -> Result<Vec<Sample>, i32> {
     let steps = (scenario.duration / scenario.step).round() as usize;
     let mut samples = Vec::with_capacity(steps + 1);
     let mut noise = Gaussian::new(scenario.seed);
-    let mut state = State {
-        sigma: Vector3::from(scenario.sigma_BN),
-        omega: Vector3::from(scenario.omega_BN_B),
-    };
+    let mut state = State { sigma: Vector3::from(scenario.sigma_BN), omega: Vector3::from(scenario.omega_BN_B) };
     for k in 0..=steps {
         let t = k as f64 * scenario.step;
         let time_ns = (t * 1e9).round() as u64;
@@ -148,16 +145,8 @@ pub fn run(scenario: &Scenario) -> Result<Vec<Sample>, i32> {
         // minUnitMag, so the module takes its no-sun branch.
         let illumination = if eclipse { 0.0 } else { scenario.sun_sensor_scale };
         let heading = sun_B * illumination + noise.vector() * scenario.sun_sensor_noise;
-        let sun_msg = NavAttMsgPayload {
-            timeTag: t,
-            vehSunPntBdy: heading.into(),
-            ..Default::default()
-        };
-        let nav_msg = NavAttMsgPayload {
-            timeTag: t,
-            omega_BN_B: state.omega.into(),
-            ..Default::default()
-        };
+        let sun_msg = NavAttMsgPayload { timeTag: t, vehSunPntBdy: heading.into(), ..Default::default() };
+        let nav_msg = NavAttMsgPayload { timeTag: t, omega_BN_B: state.omega.into(), ..Default::default() };
 
         let mut guidance = AttGuidMsgPayload::default();
         // SAFETY: every pointer refers to a live local of the right type.
@@ -198,10 +187,7 @@ pub fn propagate(x: &State, torque: &Vector3<f64>, inertia: &Matrix3<f64>, dt: f
         sigma: mrp_rate_matrix(&x.sigma) * x.omega,
         omega: inertia_inv * (torque - x.omega.cross(&(inertia * x.omega))),
     };
-    let add = |x: &State, d: &State, h: f64| State {
-        sigma: x.sigma + d.sigma * h,
-        omega: x.omega + d.omega * h,
-    };
+    let add = |x: &State, d: &State, h: f64| State { sigma: x.sigma + d.sigma * h, omega: x.omega + d.omega * h };
     let k1 = f(x);
     let k2 = f(&add(x, &k1, dt / 2.0));
     let k3 = f(&add(x, &k2, dt / 2.0));
@@ -249,14 +235,8 @@ pub const POINTED: f64 = 1.0 * core::f64::consts::PI / 180.0;
 /// Reduces a run to its [`Summary`].
 pub fn summarize(scenario: &Scenario, samples: &[Sample]) -> Summary {
     let has_eclipse = scenario.eclipse_end > scenario.eclipse_start && scenario.eclipse_start < scenario.duration;
-    let before: Vec<&Sample> = samples
-        .iter()
-        .filter(|s| !has_eclipse || s.t < scenario.eclipse_start)
-        .collect();
-    let after: Vec<&Sample> = samples
-        .iter()
-        .filter(|s| has_eclipse && s.t >= scenario.eclipse_end)
-        .collect();
+    let before: Vec<&Sample> = samples.iter().filter(|s| !has_eclipse || s.t < scenario.eclipse_start).collect();
+    let after: Vec<&Sample> = samples.iter().filter(|s| has_eclipse && s.t >= scenario.eclipse_end).collect();
     Summary {
         first_convergence: settling_time(&before),
         reconvergence: settling_time(&after).map(|t| t - scenario.eclipse_end),

@@ -60,11 +60,8 @@ fn memo_checks_pass_when_called_from_c() {
             .expect("run the C compiler");
         assert!(status.success(), "compiling {} failed", source.display());
         // The checks run through either update entry point; the status-name check has none.
-        let wirings: &[&str] = if source.file_stem().unwrap().to_string_lossy().starts_with("check") {
-            &["imu", "nav"]
-        } else {
-            &[""]
-        };
+        let wirings: &[&str] =
+            if source.file_stem().unwrap().to_string_lossy().starts_with("check") { &["imu", "nav"] } else { &[""] };
         for &wiring in wirings {
             let mut command = Command::new(&exe);
             if !wiring.is_empty() {

@@ -10,9 +10,9 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::io::Write;
 use std::ptr;
+use sunsafepoint_core::{Parameters, SunSafePoint};
 use sunsafepoint_ffi::ffi::*;
 use sunsafepoint_ffi::{AttGuidMsgPayload, IMUSensorBodyMsgPayload, NavAttMsgPayload, SunSafePointConfig};
-use sunsafepoint_core::{Parameters, SunSafePoint};
 
 struct Counting;
 

@@ -23,8 +23,8 @@ use nalgebra::Vector3;
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
 use std::ptr;
-use sunsafepoint_ffi::ffi::*;
 use sunsafepoint_core::guidance::{self, Module, ResetError, SunHeading, UpdateError};
+use sunsafepoint_ffi::ffi::*;
 use sunsafepoint_ffi::{
     AttGuidMsgPayload, IMUSensorBodyMsgPayload, NavAttMsgPayload, SunSafePointConfig, SUNSAFEPOINT_RESET_DONE,
 };
@@ -373,8 +373,12 @@ fn run_sequence((mut config, steps): (SunSafePointConfig, Vec<Step>), tally: &Ta
                         }
                     }
                     (None, _) => ensure(
-                        [SUNSAFEPOINT_STATUS_OK, SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR, SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT]
-                            .contains(&status)
+                        [
+                            SUNSAFEPOINT_STATUS_OK,
+                            SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR,
+                            SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT,
+                        ]
+                        .contains(&status)
                             && (status != SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR || !finite(&sun_vector)),
                         || format!("status {status} for a finite rate on an edited or forged config"),
                     )?,
@@ -574,7 +578,8 @@ fn nonfinite_sun_heading_writes_the_no_sun_guidance() {
         }
     }
     // A no-sun rate error that overflows: refused, nothing written.
-    let mut overflowing = SunSafePointConfig { sHatBdyCmd: [0.0, 0.0, 1.0], omega_RN_B: [-f64::MAX, 0.0, 0.0], ..Default::default() };
+    let mut overflowing =
+        SunSafePointConfig { sHatBdyCmd: [0.0, 0.0, 1.0], omega_RN_B: [-f64::MAX, 0.0, 0.0], ..Default::default() };
     assert_eq!(unsafe { SunSafePoint_reset(&mut overflowing, 0) }, SUNSAFEPOINT_STATUS_OK);
     let before = config_bits(&overflowing);
     let (status, out) = update(&mut overflowing, [f64::NAN, 0.0, 0.0], [f64::MAX, 0.0, 0.0], true);

@@ -8,8 +8,10 @@ use sunsafepoint_ffi::ffi::{status_name, SunSafePoint_statusName};
 
 /// `(name, value)` of every `#define SUNSAFEPOINT_STATUS_<NAME> <value>` in the header.
 fn header_statuses() -> Vec<(String, i32)> {
-    let header = std::fs::read_to_string(Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../..")).join("include/sunsafepoint.h"))
-        .expect("read include/sunsafepoint.h");
+    let header = std::fs::read_to_string(
+        Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../..")).join("include/sunsafepoint.h"),
+    )
+    .expect("read include/sunsafepoint.h");
     header
         .lines()
         .filter_map(|line| {

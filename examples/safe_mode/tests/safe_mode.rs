@@ -26,10 +26,7 @@ fn run(scenario: &Scenario) -> Vec<Sample> {
 
 /// Every sample from `from` (inclusive) to `to` (exclusive) is within 1° of the sun.
 fn pointed_between(samples: &[Sample], from: f64, to: f64) -> bool {
-    samples
-        .iter()
-        .filter(|s| s.t >= from && s.t < to)
-        .all(|s| s.sun_angle < POINTED)
+    samples.iter().filter(|s| s.t >= from && s.t < to).all(|s| s.sun_angle < POINTED)
 }
 
 /// Verifies: SSP-BR-1, SSP-ACC-6
@@ -38,19 +35,13 @@ fn finds_the_sun_searches_through_the_eclipse_and_reacquires() {
     let scenario = Scenario::default();
     let samples = run(&scenario);
     let (start, end) = (scenario.eclipse_start, scenario.eclipse_end);
-    assert!(
-        samples[0].sun_angle > 100f64.to_radians(),
-        "the run starts far from the sun"
-    );
+    assert!(samples[0].sun_angle > 100f64.to_radians(), "the run starts far from the sun");
 
     assert!(
         pointed_between(&samples, CONVERGENCE_BOUND, start),
         "within 1° from {CONVERGENCE_BOUND} s until the eclipse"
     );
-    assert!(
-        pointed_between(&samples, end + CONVERGENCE_BOUND, f64::INFINITY),
-        "within 1° again after the eclipse"
-    );
+    assert!(pointed_between(&samples, end + CONVERGENCE_BOUND, f64::INFINITY), "within 1° again after the eclipse");
     let summary = sim::summarize(&scenario, &samples);
     assert_converges_twice(&summary);
 
@@ -68,11 +59,7 @@ fn finds_the_sun_searches_through_the_eclipse_and_reacquires() {
     // The rate loop (time constant I1/P = 30 s) has the spacecraft turning at the search
     // rate long before the eclipse ends, and so sweeping the panel axis away from the sun.
     let last = eclipse.last().unwrap();
-    assert!(
-        (last.omega_BN_B - search).norm() < 1e-6,
-        "rate error {}",
-        (last.omega_BN_B - search).norm()
-    );
+    assert!((last.omega_BN_B - search).norm() < 1e-6, "rate error {}", (last.omega_BN_B - search).norm());
     assert!(last.sun_angle > 90f64.to_radians());
 
     for s in samples.iter().filter(|s| !s.eclipse) {
@@ -89,10 +76,7 @@ fn finds_the_sun_searches_through_the_eclipse_and_reacquires() {
 /// Verifies: SSP-EQ-2, SSP-TLM-1
 #[test]
 fn guidance_sees_the_true_sun_angle_through_a_non_unit_heading() {
-    let scenario = Scenario {
-        sun_sensor_noise: 0.0,
-        ..Scenario::default()
-    };
+    let scenario = Scenario { sun_sensor_noise: 0.0, ..Scenario::default() };
     assert!(scenario.sun_sensor_scale != 1.0);
     let samples = run(&scenario);
     for s in samples.iter().filter(|s| !s.eclipse) {
@@ -103,20 +87,14 @@ fn guidance_sees_the_true_sun_angle_through_a_non_unit_heading() {
     }
     // Through the eclipse the module keeps the last sun angle it saw (Basilisk's telemetry).
     let before = samples.iter().rfind(|s| s.t < scenario.eclipse_start).unwrap();
-    assert!(samples
-        .iter()
-        .filter(|s| s.eclipse)
-        .all(|s| s.sunAngleErr == before.sunAngleErr));
+    assert!(samples.iter().filter(|s| s.eclipse).all(|s| s.sunAngleErr == before.sunAngleErr));
 }
 
 /// Verifies: SSP-EQ-4, SSP-BR-4
 #[test]
 fn with_a_sun_axis_spin_it_ends_spinning_about_the_sun_line() {
     let spin = 0.01;
-    let scenario = Scenario {
-        sunAxisSpinRate: spin,
-        ..Scenario::default()
-    };
+    let scenario = Scenario { sunAxisSpinRate: spin, ..Scenario::default() };
     let samples = run(&scenario);
     let summary = sim::summarize(&scenario, &samples);
     assert_converges_twice(&summary);
@@ -131,11 +109,7 @@ fn with_a_sun_axis_spin_it_ends_spinning_about_the_sun_line() {
     }
     let last = samples.last().unwrap();
     let axis = Vector3::from(scenario.sHatBdyCmd);
-    assert!(
-        (last.omega_BN_B.dot(&axis) - spin).abs() < 1e-5,
-        "{:?}",
-        last.omega_BN_B
-    );
+    assert!((last.omega_BN_B.dot(&axis) - spin).abs() < 1e-5, "{:?}", last.omega_BN_B);
     assert!(last.omega_BN_B.cross(&axis).norm() < 1e-5, "{:?}", last.omega_BN_B);
 }
 
@@ -144,10 +118,7 @@ fn with_a_sun_axis_spin_it_ends_spinning_about_the_sun_line() {
 fn torque_free_motion_conserves_angular_momentum_and_energy() {
     let inertia = Matrix3::from_diagonal(&Vector3::new(900.0, 800.0, 600.0));
     // Fast enough to pass through the shadow-set switch many times.
-    let mut x = State {
-        sigma: Vector3::new(0.1, 0.2, -0.3),
-        omega: Vector3::new(0.1, -0.2, 0.3),
-    };
+    let mut x = State { sigma: Vector3::new(0.1, 0.2, -0.3), omega: Vector3::new(0.1, -0.2, 0.3) };
     let momentum = |x: &State| sim::dcm_BN(&x.sigma).transpose() * (inertia * x.omega);
     let energy = |x: &State| 0.5 * x.omega.dot(&(inertia * x.omega));
     let (h0, e0) = (momentum(&x), energy(&x));
@@ -161,12 +132,7 @@ fn torque_free_motion_conserves_angular_momentum_and_energy() {
         assert!(x.sigma.norm() <= 1.0);
     }
     assert!(switches > 10, "{switches} shadow-set switches");
-    assert!(
-        (momentum(&x) - h0).norm() < 1e-10 * h0.norm(),
-        "{:?} vs {:?}",
-        momentum(&x),
-        h0
-    );
+    assert!((momentum(&x) - h0).norm() < 1e-10 * h0.norm(), "{:?} vs {:?}", momentum(&x), h0);
     assert!((energy(&x) - e0).abs() < 1e-10 * e0, "{} vs {e0}", energy(&x));
 }
 
@@ -176,10 +142,7 @@ fn a_constant_torque_slew_about_a_principal_axis_matches_the_closed_form() {
     // From rest, u about b2: ω = u t / I2 and θ = u t² / (2 I2), so σ = tan(θ/4) b2.
     let inertia = Matrix3::from_diagonal(&Vector3::new(900.0, 800.0, 600.0));
     let torque = Vector3::new(0.0, 0.2, 0.0);
-    let mut x = State {
-        sigma: Vector3::zeros(),
-        omega: Vector3::zeros(),
-    };
+    let mut x = State { sigma: Vector3::zeros(), omega: Vector3::zeros() };
     let dt = 0.1;
     for _ in 0..1000 {
         x = sim::propagate(&x, &torque, &inertia, dt);
@@ -187,11 +150,7 @@ fn a_constant_torque_slew_about_a_principal_axis_matches_the_closed_form() {
     let t = 1000.0 * dt;
     let theta = 0.2 * t * t / (2.0 * 800.0);
     assert!((x.omega - Vector3::new(0.0, 0.2 * t / 800.0, 0.0)).norm() < 1e-15);
-    assert!(
-        (x.sigma - Vector3::new(0.0, (theta / 4.0).tan(), 0.0)).norm() < 1e-12,
-        "{:?}",
-        x.sigma
-    );
+    assert!((x.sigma - Vector3::new(0.0, (theta / 4.0).tan(), 0.0)).norm() < 1e-12, "{:?}", x.sigma);
 }
 
 /// Verifies: SSP-BLD-4
