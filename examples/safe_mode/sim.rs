@@ -13,9 +13,9 @@ use sunsafepoint_ffi::{AttGuidMsgPayload, NavAttMsgPayload, SunSafePointConfig};
 /// Everything that defines one run. `Default` is the scenario docs/safe-mode.md describes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scenario {
-    /// [s] Simulated time.
+    /// `[s]` Simulated time.
     pub duration: f64,
-    /// [s] Integration step, which is also the guidance and control period.
+    /// `[s]` Integration step, which is also the guidance and control period.
     pub step: f64,
     /// [kg m^2] Principal inertias, body axes.
     pub inertia: [f64; 3],
@@ -31,9 +31,9 @@ pub struct Scenario {
     pub P: f64,
     /// [N m] Limit on each body-axis torque component, as a reaction-wheel set imposes.
     pub torque_limit: f64,
-    /// [s] The sun is hidden for `eclipse_start <= t < eclipse_end`.
+    /// `[s]` The sun is hidden for `eclipse_start <= t < eclipse_end`.
     pub eclipse_start: f64,
-    /// [s] End of the eclipse.
+    /// `[s]` End of the eclipse.
     pub eclipse_end: f64,
     /// [-] Sun sensor gain: the measured heading is this times the unit sun vector.
     pub sun_sensor_scale: f64,
@@ -45,7 +45,7 @@ pub struct Scenario {
     pub sHatBdyCmd: [f64; 3],
     /// Module parameter: headings no longer than this count as "no sun".
     pub minUnitMag: f64,
-    /// [rad] Module parameter: alignment dead band.
+    /// `[rad]` Module parameter: alignment dead band.
     pub smallAngle: f64,
     /// [rad/s] Module parameter: body-fixed search rate without sun.
     pub omega_RN_B: [f64; 3],
@@ -85,7 +85,7 @@ impl Default for Scenario {
 /// made of it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sample {
-    /// [s] Time.
+    /// `[s]` Time.
     pub t: f64,
     /// Whether the sun was hidden (eclipse).
     pub eclipse: bool,
@@ -93,11 +93,11 @@ pub struct Sample {
     pub sigma_BN: Vector3<f64>,
     /// [rad/s] True body rate ω_B/N.
     pub omega_BN_B: Vector3<f64>,
-    /// [rad] True angle between the commanded axis and the sun direction.
+    /// `[rad]` True angle between the commanded axis and the sun direction.
     pub sun_angle: f64,
     /// The module's output message.
     pub guidance: AttGuidMsgPayload,
-    /// [rad] The module's `sunAngleErr` telemetry after the update.
+    /// `[rad]` The module's `sunAngleErr` telemetry after the update.
     pub sunAngleErr: f64,
     /// [N m] Torque applied until the next sample.
     pub torque: Vector3<f64>,
@@ -209,7 +209,7 @@ fn mrp_rate_matrix(sigma: &Vector3<f64>) -> Matrix3<f64> {
     (Matrix3::identity() * (1.0 - s2) + sigma.cross_matrix() * 2.0 + sigma * sigma.transpose() * 2.0) * 0.25
 }
 
-/// The direction cosine matrix [BN] of σ_B/N: I + (8 [σ×]² - 4 (1 - σ²) [σ×]) / (1 + σ²)².
+/// The direction cosine matrix `[BN]` of σ_B/N: `I + (8 [σ×]² - 4 (1 - σ²) [σ×]) / (1 + σ²)²`.
 pub fn dcm_BN(sigma: &Vector3<f64>) -> Matrix3<f64> {
     let s2 = sigma.norm_squared();
     let x = sigma.cross_matrix();
@@ -219,17 +219,17 @@ pub fn dcm_BN(sigma: &Vector3<f64>) -> Matrix3<f64> {
 /// The figures a reader wants from a run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Summary {
-    /// [s] From the start until the sun angle stays below [`POINTED`] (up to the eclipse).
+    /// `[s]` From the start until the sun angle stays below [`POINTED`] (up to the eclipse).
     pub first_convergence: Option<f64>,
-    /// [s] From the end of the eclipse until the sun angle stays below [`POINTED`].
+    /// `[s]` From the end of the eclipse until the sun angle stays below [`POINTED`].
     pub reconvergence: Option<f64>,
-    /// [rad] Sun angle at the end of the run.
+    /// `[rad]` Sun angle at the end of the run.
     pub final_sun_angle: f64,
     /// [rad/s] Largest |ω_B/N| over the run.
     pub peak_rate: f64,
 }
 
-/// [rad] The pointing the summary counts as "on the sun": 1°.
+/// `[rad]` The pointing the summary counts as "on the sun": 1°.
 pub const POINTED: f64 = 1.0 * core::f64::consts::PI / 180.0;
 
 /// Reduces a run to its [`Summary`].
