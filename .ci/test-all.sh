@@ -11,7 +11,7 @@
 #   fuzz      a short libFuzzer run of reset and update
 #   python    the Basilisk extension built and installed, then pytest: Basilisk 2.12.1 and
 #             exact arithmetic as oracles, the extension, the FMUs, the requirements trace
-#   coverage  line coverage of src/ by the Rust tests (cargo-tarpaulin; 100 % required)
+#   coverage  line coverage of src/ and capi/ffi/src/ by the Rust tests (cargo-tarpaulin; 100 %)
 #
 # `bash .ci/test-all.sh` runs them all and then checks that the working tree is as clean as
 # it was (no lockfile or generated file changed, nothing untracked that .gitignore does not
@@ -113,14 +113,15 @@ stage_python() {
 }
 
 stage_coverage() {
-    step "coverage: line coverage of src/ by the Rust tests (cargo-tarpaulin, LLVM engine; 100 % required)"
+    step "coverage: line coverage of src/ and capi/ffi/src/ by the Rust tests (cargo-tarpaulin, LLVM engine; 100 % required)"
     if ! cargo tarpaulin --version 2> /dev/null | grep -q '0\.37\.5'; then
         cargo install --locked cargo-tarpaulin --version 0.37.5
     fi
-    # Instrumented, so in a target directory of its own. The C ABI test runs C programs in
-    # processes of their own, which add no coverage here.
+    # Instrumented, so in a target directory of its own: the core (src/) and the C API
+    # (capi/ffi/src/). The C ABI test runs C programs in processes of their own, which add no
+    # coverage here.
     cargo tarpaulin --locked --engine llvm --skip-clean --target-dir target/tarpaulin \
-        --include-files 'src/*' --out Stdout --out Json --output-dir target/tarpaulin --fail-under 100 \
+        --include-files 'src/*' 'capi/ffi/src/*' --out Stdout --out Json --output-dir target/tarpaulin --fail-under 100 \
         -- --skip memo_checks_pass_when_called_from_c
 }
 

@@ -28,7 +28,7 @@
 //!   series after a table reduction (`atan_of_ratio`), not a library call.
 //!
 //! The instruction counts per update are measured by `benches/run_instruction_counts.sh`
-//! (docs/performance.md); some of the shapes below exist for the code the compiler
+//! (docs/instruction-counts.md); some of the shapes below exist for the code the compiler
 //! makes of them, and say so.
 
 #![allow(non_snake_case)]
@@ -44,10 +44,7 @@ pub const MIN_COMMANDED_AXIS_NORM: f64 = 0.1;
 const EHAT180_MIN_CROSS_NORM: f64 = 0.1;
 
 /// The parameters a user sets (memo §7.2). All zero except the axis are Basilisk's defaults.
-// repr(C): the C config begins with these fields in this order, and the C layer reads a
-// reset config in place as a `Module` (see `ffi::module_in`).
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[repr(C)]
 pub struct Parameters {
     /// [-] Commanded body axis ŝc to align with the sun heading; need not be normalised.
     pub sHatBdyCmd: Vector3<f64>,
@@ -62,11 +59,10 @@ pub struct Parameters {
 }
 
 /// What [`reset`] derives from valid [`Parameters`]: the module's state between updates.
-/// Only [`reset`] makes one (the C layer reads one in place from a config that reset left,
-/// whose later edits [`update`] checks where it uses them), so [`update`]'s guarantees cannot be
-/// bypassed from safe Rust.
+/// Made by [`reset`], or by [`Module::from_reset_state`] from the state a reset left in
+/// storage the caller owns (a C config), which checks what [`update`] does not check
+/// itself; so [`update`]'s guarantees cannot be bypassed from safe Rust.
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[repr(C)]
 pub struct Module {
     pub(crate) parameters: Parameters,
     pub(crate) eHat180_B: Vector3<f64>,
@@ -83,15 +79,33 @@ impl Module {
         self.eHat180_B
     }
 
-    /// Checks the state a successful reset left in a C config, which may have been edited
-    /// in place since. The thresholds are checked here; the axes where an update uses them
-    /// ([`update`] refuses with [`UpdateError::CommandedAxis`]), and the rates through the
-    /// finiteness of the guidance. So an edit cannot make an update succeed with a
-    /// non-finite value or |σ| > 1.
+    /// This module with the tuning parameters (`minUnitMag`, `smallAngle`, `omega_RN_B`,
+    /// `sunAxisSpinRate`) of `tuning`, checked as [`reset`] checks them; the commanded axis
+    /// and `eHat180_B` stay those of the reset (`tuning.sHatBdyCmd` is ignored).
+    pub fn with_tuning(&self, tuning: &Parameters) -> Result<Module, ResetError> {
+        check_tuning(tuning)?;
+        let parameters = Parameters { sHatBdyCmd: self.parameters.sHatBdyCmd, ..*tuning };
+        Ok(Module { parameters, eHat180_B: self.eHat180_B })
+    }
+
+    /// The module state from what a successful [`reset`] returned and the caller stored
+    /// (the C config keeps it between calls): `parameters` with the unit `sHatBdyCmd`, and
+    /// `eHat180_B`. The tuning parameters may have been edited since (docs/input-policy.md,
+    /// "Editing parameters"), so only what is cheap and needed is checked, each where it
+    /// is cheapest:
+    /// - here, the thresholds `minUnitMag` and `smallAngle`: non-negative and finite, else
+    ///   [`ResetError::Parameter`];
+    /// - by [`update`], the rates `omega_RN_B` and `sunAxisSpinRate`, through the finiteness
+    ///   of the guidance ([`UpdateError::Output`]), and the axes where it uses them:
+    ///   `sHatBdyCmd` still a unit vector whenever the sun heading is used, `eHat180_B` still
+    ///   a unit vector perpendicular to it where the 180° axis is used
+    ///   ([`UpdateError::CommandedAxis`]).
+    ///
+    /// So no stored state can make an update succeed with a non-finite value or |σ| > 1.
     #[inline(always)]
-    pub(crate) fn check_reset_state(&self) -> Result<(), ResetError> {
-        if valid_threshold(self.parameters.minUnitMag) & valid_threshold(self.parameters.smallAngle) {
-            Ok(())
+    pub fn from_reset_state(parameters: Parameters, eHat180_B: Vector3<f64>) -> Result<Module, ResetError> {
+        if valid_threshold(parameters.minUnitMag) & valid_threshold(parameters.smallAngle) {
+            Ok(Module { parameters, eHat180_B })
         } else {
             Err(ResetError::Parameter)
         }
@@ -137,7 +151,6 @@ pub struct Guidance {
 
 /// What an update made of the sun heading: which branch of the memo its guidance is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[repr(u8)]
 pub enum SunHeading {
     /// The heading was used: its norm exceeds `minUnitMag` (§1.2.1, §1.2.3).
     Used,
@@ -219,39 +232,6 @@ fn eigen_axis_180(sHatBdyCmd: &Vector3<f64>) -> Vector3<f64> {
 /// One guidance update (memo §1.2): `sun` is the sun heading `s`, `omega_BN_B` the body rate.
 #[inline(always)]
 pub fn update(module: &Module, sun: &Vector3<f64>, omega_BN_B: &Vector3<f64>) -> Result<Update, UpdateError> {
-    evaluate(module, sun, omega_BN_B).map(|e| Update {
-        guidance: e.guidance,
-        sun: e.sun,
-        sunAngleErr: e.sun.is_used().then_some(e.sunAngleErr),
-        sunMnvrVec: e.axis_defined.then_some(e.sunMnvrVec),
-    })
-}
-
-/// [`update`]'s result with flags in place of options, as the C layer stores it: a plain
-/// aggregate, which the compiler keeps in registers across the branches that build it.
-/// The flags come first (`repr(C)`), so that the error's tag, which `Result` puts in a
-/// flag's unused values, shares no bytes with a double (else those go through memory).
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[repr(C)]
-pub(crate) struct Evaluation {
-    /// Whether the sun heading was used, and if not, why (§1.2.2).
-    pub(crate) sun: SunHeading,
-    /// A rotation was commanded, or s was exactly ŝc (ê = 0).
-    pub(crate) axis_defined: bool,
-    pub(crate) guidance: Guidance,
-    /// [rad] Φ, where the sun heading was used.
-    pub(crate) sunAngleErr: f64,
-    /// [-] ê, where `axis_defined`.
-    pub(crate) sunMnvrVec: Vector3<f64>,
-}
-
-/// [`update`], with its result as an [`Evaluation`].
-#[inline(always)]
-pub(crate) fn evaluate(
-    module: &Module,
-    sun: &Vector3<f64>,
-    omega_BN_B: &Vector3<f64>,
-) -> Result<Evaluation, UpdateError> {
     let p = &module.parameters;
     // A heading of ordinary size is used as given. |s|² in that range also proves every
     // component finite (a NaN or infinite one makes it NaN or infinite), so the usual case
@@ -284,20 +264,18 @@ pub(crate) fn evaluate(
             // a correctly rounded quotient, are at most 1, so ω_R/N is finite for any finite θ̇);
             // zero, without a division, in the default case of no spin.
             let omega_RN_B = if p.sunAxisSpinRate == 0.0 { Vector3::zeros() } else { (s / n) * p.sunAxisSpinRate };
-            Evaluation {
+            Update {
                 guidance: rate_errors(attitude.sigma_BR, omega_BN_B, omega_RN_B),
-                sunAngleErr: attitude.phi,
-                sunMnvrVec: attitude.eHat,
                 sun: SunHeading::Used,
-                axis_defined: attitude.axis_defined,
+                sunAngleErr: Some(attitude.phi),
+                sunMnvrVec: attitude.sunMnvrVec,
             }
         }
-        heading => Evaluation {
+        heading => Update {
             guidance: rate_errors(Vector3::zeros(), omega_BN_B, p.omega_RN_B),
-            sunAngleErr: 0.0,
-            sunMnvrVec: Vector3::zeros(),
             sun: if heading.is_some() { SunHeading::BelowMinUnitMag } else { SunHeading::NotFinite },
-            axis_defined: false,
+            sunAngleErr: None,
+            sunMnvrVec: None,
         },
     };
     // σ, Φ and ê are finite by construction (a checked unit axis times tan(Φ/4) ≤ 1). A
@@ -336,81 +314,121 @@ fn rate_errors(sigma_BR: Vector3<f64>, omega_BN_B: &Vector3<f64>, omega_RN_B: Ve
     Guidance { sigma_BR, omega_BR_B: omega_BN_B - omega_RN_B, omega_RN_B, domega_RN_B: Vector3::zeros() }
 }
 
-/// What eqs. (1)-(3) give (the names of the telemetry in brackets). The flag comes first
-/// (`repr(C)`), as in `Evaluation`.
-#[repr(C)]
+/// What eqs. (1)-(3) give (the names of the telemetry in brackets).
 struct AttitudeError {
-    /// A rotation is commanded, or s is exactly ŝc: ê is defined (§1.2.3).
-    axis_defined: bool,
     /// σ_B/R.
     sigma_BR: Vector3<f64>,
     /// Φ (`sunAngleErr`).
     phi: f64,
-    /// The eigen-axis ê (`sunMnvrVec`), where `axis_defined`; zero where s is exactly ŝc.
-    eHat: Vector3<f64>,
+    /// The eigen-axis ê (`sunMnvrVec`) where a rotation is commanded, zero where s is
+    /// exactly ŝc (no axis exists); `None` where s is within `smallAngle` of ŝc (§1.2.3: no
+    /// correction is commanded, and the telemetry keeps its previous axis).
+    sunMnvrVec: Option<Vector3<f64>>,
 }
 
 /// Eqs. (1)-(3) with the collinear cases of §1.2.3, for a sun heading `s` of norm `n`,
 /// `n2` = n² (in a range where its square is safe). Returns σ_B/R, the eigen-axis ê where
 /// one is commanded, and Φ.
+#[inline(always)]
+fn attitude_error(module: &Module, s: &Vector3<f64>, n: f64, n2: f64) -> Result<AttitudeError, UpdateError> {
+    let angles = angles_to_commanded_axis(s, &module.parameters.sHatBdyCmd, n, n2)?;
+    let phi = angles.phi;
+    if phi < module.parameters.smallAngle {
+        // §1.2.3, s ≈ ŝc: pointing is good enough, no correction.
+        return Ok(AttitudeError { sigma_BR: Vector3::zeros(), phi, sunMnvrVec: None });
+    }
+    let eHat = eigen_axis(module, s, &angles)?;
+    let sigma = eHat * angles.tan_quarter_phi(n); // eq. (3)
+                                                  // For d ≥ 0, Φ ≤ π/2 and |σ| ≤ tan(π/8): only the d < 0 side can round past 1.
+    let sigma_BR = if angles.d < 0.0 { onto_principal_set(sigma) } else { sigma };
+    Ok(AttitudeError { sigma_BR, phi, sunMnvrVec: Some(eHat) })
+}
+
+/// The angle between s and ŝc, as the half-angle identities need it (see
+/// [`angles_to_commanded_axis`]).
+struct Angles {
+    /// d = s·ŝc = n cos Φ.
+    d: f64,
+    /// w = |s × ŝc| = n sin Φ.
+    w: f64,
+    /// Q = n + |d|.
+    q: f64,
+    /// Φ ∈ [0, π] (eq. 2).
+    phi: f64,
+    /// λ = ±n, the sign of d, for [`rotation_axis`].
+    lambda: f64,
+}
+
+impl Angles {
+    /// tan(Φ/4) = w/(Q + √(2nQ)) for d ≥ 0, Q/(w + √(2nQ)) for d < 0; at most 1 on [0, π],
+    /// the clamp only removes rounding.
+    #[inline(always)]
+    fn tan_quarter_phi(&self, n: f64) -> f64 {
+        let (numerator, rest_of_denominator) = if self.d >= 0.0 { (self.w, self.q) } else { (self.q, self.w) };
+        (numerator / (rest_of_denominator + sqrt(2.0 * n * self.q))).min(1.0)
+    }
+}
+
+/// Φ and the terms of the half-angle identities, for a sun heading `s` of norm `n` (`n2` =
+/// n²), after checking that ŝc is still the unit vector reset left (else
+/// [`UpdateError::CommandedAxis`]).
 ///
 /// With d = s·ŝc = n cos Φ, w = |s × ŝc| = n sin Φ and Q = n + |d| (never a cancellation),
 /// the half-angle identities give, on either side of Φ = π/2:
 /// tan(Φ/2) = w/Q and tan(Φ/4) = w/(Q + √(2nQ)) for d ≥ 0;
 /// cot(Φ/2) = w/Q and tan(Φ/4) = Q/(w + √(2nQ)) for d < 0.
 #[inline(always)]
-fn attitude_error(module: &Module, s: &Vector3<f64>, n: f64, n2: f64) -> Result<AttitudeError, UpdateError> {
-    let p = &module.parameters;
-    let c = &p.sHatBdyCmd;
+fn angles_to_commanded_axis(s: &Vector3<f64>, c: &Vector3<f64>, n: f64, n2: f64) -> Result<Angles, UpdateError> {
     let d = s.dot(c);
     // s × ŝc, the numerator of eq. (1). Its rounding, about an ulp of n in each component,
-    // costs Φ and tan(Φ/4) no accuracy; the axis is computed more carefully below.
+    // costs Φ and tan(Φ/4) no accuracy; the axis is computed more carefully (`eigen_axis`).
     let cross = s.cross(c);
     let w2 = cross.norm_squared();
     let w = if w2 < TINY_NORM * TINY_NORM { norm_of_small(&cross) } else { sqrt(w2) };
     // |s × ŝc|² + (s·ŝc)² = |s|² |ŝc|²: a check, from values at hand, that ŝc is still the
-    // unit vector reset left (the tolerance covers the rounding of all three squares).
-    if !(0.0..=32.0 * f64::EPSILON * n2).contains(&(w2 + d * d - n2).abs()) {
+    // unit vector reset left.
+    if !(0.0..=UNIT_AXIS_IDENTITY_TOLERANCE * n2).contains(&(w2 + d * d - n2).abs()) {
         return Err(UpdateError::CommandedAxis);
     }
     // Eq. (2): β = 2 atan(w/Q) ∈ [0, π/2] is the angle from s to the nearer of ±ŝc.
     let q = n + d.abs();
     let beta = 2.0 * atan_of_ratio(w, q);
-    // Φ, the numerator and the rest of the denominator of tan(Φ/4) = w/(Q + √(2nQ)) or
-    // Q/(w + √(2nQ)), and λ = ±n for `rotation_axis`, on the side of π/2 that s is.
-    let (phi, t_numerator, t_denominator, lambda) =
-        if d >= 0.0 { (beta, w, q, n) } else { ((PI_HI - beta) + PI_LO, q, w, -n) };
+    let (phi, lambda) = if d >= 0.0 { (beta, n) } else { ((PI_HI - beta) + PI_LO, -n) };
+    Ok(Angles { d, w, q, phi, lambda })
+}
 
-    if phi < p.smallAngle {
-        // §1.2.3, s ≈ ŝc: pointing is good enough, no correction.
-        return Ok(AttitudeError { axis_defined: false, sigma_BR: Vector3::zeros(), phi, eHat: Vector3::zeros() });
-    }
-    // tan(Φ/4) ≤ 1 on [0, π]; the clamp only removes rounding.
-    let t = (t_numerator / (t_denominator + sqrt(2.0 * n * q))).min(1.0);
-    let eHat = if PI - phi < p.smallAngle {
+/// Relative tolerance of the identity |s × ŝc|² + (s·ŝc)² = |s|² for a unit ŝc: it covers
+/// the rounding of all three squares.
+const UNIT_AXIS_IDENTITY_TOLERANCE: f64 = 32.0 * f64::EPSILON;
+
+/// The eigen-axis ê of eq. (1) for s outside `smallAngle` of ŝc: the fixed axis of eqs.
+/// (8)-(9) within `smallAngle` of −ŝc or exactly opposite, zero where s × ŝc is zero on the
+/// ŝc side (s along ŝc to rounding: Φ = 0, no axis, so σ = 0), else the accurate form for
+/// the distance of s from −ŝc.
+#[inline(always)]
+fn eigen_axis(module: &Module, s: &Vector3<f64>, angles: &Angles) -> Result<Vector3<f64>, UpdateError> {
+    let c = &module.parameters.sHatBdyCmd;
+    let n = angles.lambda.abs();
+    if PI - angles.phi < module.parameters.smallAngle {
         // §1.2.3, s ≈ −ŝc: ê is the fixed axis of eqs. (8)-(9).
-        checked_eHat180(module)?
-    } else if w >= NEAR_OPPOSITION * n {
-        rotation_axis(s, c, lambda)
-    } else if d >= 0.0 {
-        if w == 0.0 {
-            // s × ŝc is zero (s along ŝc to rounding): Φ = 0 and no axis is defined; σ = 0.
-            return Ok(AttitudeError { axis_defined: true, sigma_BR: Vector3::zeros(), phi, eHat: Vector3::zeros() });
+        checked_eHat180(module)
+    } else if angles.w >= NEAR_OPPOSITION * n {
+        Ok(rotation_axis(s, c, angles.lambda))
+    } else if angles.d >= 0.0 {
+        if angles.w == 0.0 {
+            Ok(Vector3::zeros())
+        } else {
+            Ok(rotation_axis(s, c, n))
         }
-        rotation_axis(s, c, n)
     } else {
         // Within about 1e-14 rad of −ŝc even `rotation_axis` is not accurate enough.
         match axis_near_opposition(s, c) {
-            Some(axis) => axis,
+            Some(axis) => Ok(axis),
             // Exactly opposite: no axis from eq. (1); eqs. (8)-(9) give it, whatever
             // smallAngle is.
-            None => checked_eHat180(module)?,
+            None => checked_eHat180(module),
         }
-    };
-    let sigma = eHat * t; // eq. (3)
-                          // For d ≥ 0, Φ ≤ π/2 and |σ| ≤ tan(π/8): only the d < 0 side can round past 1.
-    let sigma_BR = if d < 0.0 { onto_principal_set(sigma) } else { sigma };
-    Ok(AttitudeError { axis_defined: true, sigma_BR, phi, eHat })
+    }
 }
 
 /// Eq. (1), ê = s × ŝc / |s × ŝc|, for s not within `NEAR_OPPOSITION` of −ŝc nor exactly
@@ -462,11 +480,15 @@ fn axis_near_opposition(s: &Vector3<f64>, c: &Vector3<f64>) -> Option<Vector3<f6
     (norm != 0.0).then(|| unit_vector(&accurate, norm))
 }
 
+/// How far |eHat180_B|² may be from 1, and eHat180_B·ŝc from 0: a few roundings of the
+/// normalisation in eqs. (8)-(9) and of the check itself.
+const EHAT180_TOLERANCE: f64 = 8.0 * f64::EPSILON;
+
 /// `eHat180_B`, if it is still the unit vector perpendicular to ŝc that eqs. (8)-(9) gave.
 #[inline(always)]
 fn checked_eHat180(module: &Module) -> Result<Vector3<f64>, UpdateError> {
     let e = module.eHat180_B;
-    let tolerance = 8.0 * f64::EPSILON;
+    let tolerance = EHAT180_TOLERANCE;
     if (e.norm_squared() - 1.0).abs() <= tolerance && e.dot(&module.parameters.sHatBdyCmd).abs() <= tolerance {
         Ok(e)
     } else {
@@ -519,6 +541,11 @@ const TWO_POW_52: f64 = 4503599627370496.0;
 const PI_HI: f64 = PI;
 const PI_LO: f64 = 1.2246467991473532e-16;
 
+/// The low mantissa bits of 16 y/x + 2⁵² that hold the integer k (≤ 16 + rounding: 5 bits).
+const NEAREST_SIXTEENTH_MASK: u64 = 31;
+/// The last index of `ATAN_SIXTEENTHS` (k = 16, atan(1)).
+const ATAN_TABLE_LAST: usize = ATAN_SIXTEENTHS.len() - 1;
+
 /// atan(k/16) for k = 0..=16, each as the sum of two doubles (from 50-digit arithmetic).
 const ATAN_SIXTEENTHS: [(f64, f64); 17] = [
     (0.0, 0.0),
@@ -551,9 +578,9 @@ fn atan_of_ratio(y: f64, x: f64) -> f64 {
     // k is the integer nearest 16 y/x, read off the low bits of 16 y/x + 2⁵² (where doubles
     // are 1 apart, so the addition rounds to an integer) rather than by a float-to-integer
     // conversion, which Rust saturates at some cost. It is at most 16 for y ≤ x (1 + a few
-    // ulps); min(16) keeps the index in the table whatever the input.
+    // ulps); the clamp to the last entry keeps the index in the table whatever the input.
     let q = y / x;
-    let k = (((16.0 * q + TWO_POW_52).to_bits() & 31) as usize).min(16);
+    let k = (((16.0 * q + TWO_POW_52).to_bits() & NEAREST_SIXTEENTH_MASK) as usize).min(ATAN_TABLE_LAST);
     // For k = 0 (y/x < 1/32, the whole of the aligned branch) r is y/x itself.
     let r = if k == 0 {
         q
@@ -639,13 +666,10 @@ fn largest_magnitude(v: &Vector3<f64>) -> f64 {
     larger(larger(v.x.abs(), v.y.abs()), v.z.abs())
 }
 
-/// True when no component of the vectors is NaN or infinite: x − x is 0 for finite x and
-/// NaN otherwise, so one comparison checks them all.
+/// True when no component of the vectors is NaN or infinite.
 #[inline(always)]
-#[allow(clippy::eq_op)]
 fn all_finite(vectors: &[&Vector3<f64>]) -> bool {
-    let zero_if_finite = |v: &&Vector3<f64>| (v.x - v.x) + (v.y - v.y) + (v.z - v.z);
-    vectors.iter().map(zero_if_finite).reduce(|a, b| a + b) == Some(0.0)
+    vectors.iter().all(|v| v.x.is_finite() & v.y.is_finite() & v.z.is_finite())
 }
 
 #[cfg(test)]

@@ -12,10 +12,15 @@ use proptest::test_runner::{Config, RngSeed, TestCaseError, TestRunner};
 use std::cell::RefCell;
 use std::collections::BTreeMap;
 use std::io::Write;
-use sunsafepoint::guidance::{Parameters, ResetError};
+// The core crate, as the including test names it (`sunsafepoint` in tests/policy_core.rs,
+// `sunsafepoint_core` in capi/tests/policy_c_abi.rs).
+use crate::core_crate::guidance::{Parameters, ResetError};
 
 /// Unit roundoff of `f64`.
 pub const U: f64 = f64::EPSILON / 2.0;
+
+/// The fixed proptest seed: "SSPR" in ASCII.
+const DEFAULT_SEED: u64 = 0x5353_5052;
 
 /// Cases per property: a few thousand, fixed so every run does the same amount of work,
 /// from a fixed seed so every run draws the same cases (a failure in CI replays locally).
@@ -23,7 +28,7 @@ pub const U: f64 = f64::EPSILON / 2.0;
 /// local run.
 pub fn runner(default_cases: u32) -> TestRunner {
     let cases = std::env::var("PROPTEST_CASES").ok().and_then(|v| v.parse().ok()).unwrap_or(default_cases);
-    let seed = std::env::var("PROPTEST_RNG_SEED").ok().and_then(|v| v.parse().ok()).unwrap_or(0x5353_5052);
+    let seed = std::env::var("PROPTEST_RNG_SEED").ok().and_then(|v| v.parse().ok()).unwrap_or(DEFAULT_SEED);
     TestRunner::new(Config { cases, failure_persistence: None, rng_seed: RngSeed::Fixed(seed), ..Config::default() })
 }
 

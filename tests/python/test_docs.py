@@ -49,7 +49,7 @@ def named_paths(text: str):
                     yield expanded, item
 
 
-# Verifies: SSP-BLD-7
+# Verifies: SSP-BLD-8
 @pytest.mark.parametrize("page", PAGES, ids=lambda p: p.name)
 def test_links_and_paths_in_the_docs_exist(page):
     text = page.read_text()
@@ -73,7 +73,7 @@ def test_links_and_paths_in_the_docs_exist(page):
     assert not missing, f"{page.relative_to(ROOT)} names what does not exist: {missing}"
 
 
-# Verifies: SSP-BLD-7
+# Verifies: SSP-BLD-8
 def test_scripts_the_docs_run_exist():
     commands = re.compile(r"\b(?:bash|python3?|sh) ((?:\./)?[\w./-]+\.(?:sh|py))")
     missing = [f"{page.name}: {script}" for page in PAGES for script in commands.findall(page.read_text())
@@ -81,7 +81,7 @@ def test_scripts_the_docs_run_exist():
     assert not missing, missing
 
 
-# Verifies: SSP-BLD-7
+# Verifies: SSP-BLD-8
 def test_readme_c_example_prints_what_the_readme_says(tmp_path):
     readme = (ROOT / "README.md").read_text()
     source = re.search(r"```c\n(.*?)```", readme, re.S).group(1)

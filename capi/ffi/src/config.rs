@@ -1,10 +1,11 @@
 //! `SunSafePointConfig`: the C-visible module configuration and state, and its conversion
-//! to and from the core's [`Parameters`] and [`Module`].
+//! to the core's [`Parameters`].
 
 #![allow(non_snake_case)]
 
-use crate::guidance::{Evaluation, Module, Parameters};
-use nalgebra::Vector3;
+use crate::messages::AttGuidMsgPayload;
+use sunsafepoint_core::guidance::{Guidance, Parameters};
+use sunsafepoint_core::Vector3;
 
 /// Value of `SunSafePointConfig::resetState` after a successful `SunSafePoint_reset`.
 /// Any other value (zero after `= {0}`, or what a failed reset leaves) means "not reset".
@@ -15,11 +16,26 @@ pub const SUNSAFEPOINT_RESET_DONE: u32 = 0x5353_5052;
 /// A zero-initialised struct (`SunSafePointConfig c = {0};`) holds Basilisk's defaults: set
 /// `sHatBdyCmd` (and any other parameter), then call `SunSafePoint_reset`. All vectors are in
 /// body-frame (B) components.
+///
+/// When a parameter takes effect (the one rule, also in docs/input-policy.md):
+/// - `sHatBdyCmd` takes effect only at a reset, which checks it, normalises it in place and
+///   derives `eHat180_B` from it. Updates use the unit axis and `eHat180_B` that the reset
+///   stored: do not write either between resets. An update refuses with
+///   `SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS` an axis that is no longer a unit vector
+///   (checked whenever the sun heading is used) and an `eHat180_B` that is no longer a unit
+///   vector perpendicular to it (checked where the 180-degree axis is used).
+/// - The tuning parameters `minUnitMag`, `smallAngle`, `omega_RN_B` and `sunAxisSpinRate`
+///   may be written between updates, without a reset, and take effect at the next update,
+///   which checks them: a negative or non-finite threshold is refused with
+///   `SUNSAFEPOINT_STATUS_INVALID_PARAMETER`, and a non-finite rate, where the update uses
+///   it, with `SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT`; nothing is written on either refusal,
+///   and a valid value works again at the next update.
+/// - A reset checks all five parameters.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct SunSafePointConfig {
     /// [-] REQUIRED. Commanded body axis to point at the sun. Any norm >= 0.1; reset
-    /// normalises it in place.
+    /// normalises it in place. Takes effect only at a reset.
     pub sHatBdyCmd: [f64; 3],
     /// [-] The sun heading is used only when its norm is strictly greater. Default 0.
     pub minUnitMag: f64,
@@ -44,7 +60,7 @@ pub struct SunSafePointConfig {
 
 impl SunSafePointConfig {
     /// The user-set parameters as the core sees them.
-    pub(crate) fn parameters(&self) -> Parameters {
+    pub fn parameters(&self) -> Parameters {
         Parameters {
             sHatBdyCmd: Vector3::from(self.sHatBdyCmd),
             minUnitMag: self.minUnitMag,
@@ -53,21 +69,15 @@ impl SunSafePointConfig {
             sunAxisSpinRate: self.sunAxisSpinRate,
         }
     }
+}
 
-    /// Stores what a successful reset derived.
-    pub(crate) fn store_reset(&mut self, module: &Module) {
-        self.sHatBdyCmd = module.parameters.sHatBdyCmd.into();
-        self.eHat180_B = module.eHat180_B.into();
-        self.resetState = SUNSAFEPOINT_RESET_DONE;
-    }
-
-    /// Stores the telemetry an update defined; the rest keeps its previous value.
-    pub(crate) fn store_telemetry(&mut self, update: &Evaluation) {
-        if update.sun.is_used() {
-            self.sunAngleErr = update.sunAngleErr;
-        }
-        if update.axis_defined {
-            self.sunMnvrVec = to_array(&update.sunMnvrVec);
+impl From<&Guidance> for AttGuidMsgPayload {
+    fn from(g: &Guidance) -> Self {
+        AttGuidMsgPayload {
+            sigma_BR: to_array(&g.sigma_BR),
+            omega_BR_B: to_array(&g.omega_BR_B),
+            omega_RN_B: to_array(&g.omega_RN_B),
+            domega_RN_B: to_array(&g.domega_RN_B),
         }
     }
 }
