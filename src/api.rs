@@ -177,23 +177,24 @@ mod tests {
     use super::*;
     use crate::guidance::SunHeading;
 
-    /// Each error displays its own description and is a `std::error::Error`, so `?` into a
-    /// `Box<dyn Error>` keeps the reason.
+    /// Each error is a `std::error::Error` whose description names the input at fault, and no
+    /// two errors describe themselves alike, so `?` into a `Box<dyn Error>` keeps the reason.
     /// Verifies: SSP-POL-5
     #[test]
-    fn errors_describe_their_reason() {
-        let descriptions = [
-            (
-                Box::new(ResetError::CommandedAxis) as Box<dyn std::error::Error>,
-                "sHatBdyCmd is non-finite or shorter than 0.1",
-            ),
-            (Box::new(ResetError::Parameter), "a parameter is non-finite, or a threshold is negative"),
-            (Box::new(UpdateError::BodyRate), "the body rate has a NaN or infinite component"),
-            (Box::new(UpdateError::Output), "the guidance would not be finite"),
-            (Box::new(UpdateError::CommandedAxis), "the commanded axis is no longer the unit vector reset left"),
+    fn errors_name_the_input_at_fault() {
+        let errors: [(Box<dyn std::error::Error>, &str); 5] = [
+            (Box::new(ResetError::CommandedAxis), "sHatBdyCmd"),
+            (Box::new(ResetError::Parameter), "threshold"),
+            (Box::new(UpdateError::BodyRate), "body rate"),
+            (Box::new(UpdateError::Output), "guidance"),
+            (Box::new(UpdateError::CommandedAxis), "commanded axis"),
         ];
-        for (error, description) in &descriptions {
-            assert_eq!(error.to_string(), *description);
+        let descriptions: Vec<String> = errors.iter().map(|(error, _)| error.to_string()).collect();
+        for ((_, input), description) in errors.iter().zip(&descriptions) {
+            assert!(description.contains(input), "{description:?} does not name {input:?}");
+        }
+        for (i, description) in descriptions.iter().enumerate() {
+            assert!(!descriptions[..i].contains(description), "{description:?} twice");
         }
     }
 

@@ -872,7 +872,7 @@ mod tests {
     /// table's break points (where k switches).
     /// Verifies: SSP-ACC-3
     #[test]
-    fn atan_of_ratio_matches_the_library_within_an_ulp() {
+    fn atan_of_ratio_is_within_1_2e_16_of_the_library() {
         let mut worst: f64 = 0.0;
         let mut check = |y: f64, x: f64| {
             let err = (atan_of_ratio(y, x) - y.atan2(x)).abs();
