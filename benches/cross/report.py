@@ -6,7 +6,7 @@ Usage: report.py DIR INPUTS
 DIR/NAME/{ours,port}.counts: one instruction count per update, branch by branch in the
 order of bench_inputs.h (INPUTS each); .out: the program's "stack BRANCH BYTES" lines;
 .text: the library_text.py / port_text.py line; .profile: each update's instructions by
-function (count_instructions.py), summed here over all updates. Ratios are of medians; the goal of issue 17
+function (count_instructions.py), summed here over all updates. Ratios are of medians; the cost goal
 is ours <= port in every branch, and no sun at most 1.5 x the port.
 """
 
@@ -91,7 +91,7 @@ def main(root, inputs):
             if text and text[0]:
                 print(f"  {impl}: {text[0]}")
     missed = [v for v in verdicts if v.endswith("NOT met")]
-    print(f"\nissue 17 goal (ours <= port per branch, no sun <= 1.5 x), by medians: "
+    print(f"\ncost goal (ours <= port per branch, no sun <= 1.5 x), by medians: "
           f"{len(verdicts) - len(missed)}/{len(verdicts)} met" + (f"; not met: {', '.join(m.rsplit(':', 1)[0] for m in missed)}" if missed else ""))
 
 
