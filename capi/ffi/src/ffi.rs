@@ -334,16 +334,19 @@ pub extern "C" fn SunSafePoint_statusName(status: i32) -> *const c_char {
 
 /// One decimal component of the crate version (`CARGO_PKG_VERSION_*`, from the workspace
 /// version in the root Cargo.toml), parsed at compile time: anything else stops the build.
-const fn version_component(digits: &str) -> u32 {
-    match u32::from_str_radix(digits, 10) {
-        Ok(value) => value,
-        Err(_) => panic!("version component is not a decimal number"),
-    }
+/// A macro, not a `const fn`, so that no runtime copy of it exists.
+macro_rules! version_component {
+    ($digits:expr) => {
+        match u32::from_str_radix($digits, 10) {
+            Ok(value) => value,
+            Err(_) => panic!("version component is not a decimal number"),
+        }
+    };
 }
 
-const VERSION_MAJOR: u32 = version_component(env!("CARGO_PKG_VERSION_MAJOR"));
-const VERSION_MINOR: u32 = version_component(env!("CARGO_PKG_VERSION_MINOR"));
-const VERSION_PATCH: u32 = version_component(env!("CARGO_PKG_VERSION_PATCH"));
+const VERSION_MAJOR: u32 = version_component!(env!("CARGO_PKG_VERSION_MAJOR"));
+const VERSION_MINOR: u32 = version_component!(env!("CARGO_PKG_VERSION_MINOR"));
+const VERSION_PATCH: u32 = version_component!(env!("CARGO_PKG_VERSION_PATCH"));
 
 /// `MAJOR * 10000 + MINOR * 100 + PATCH`. A minor or patch of 100 or more would make the
 /// number ambiguous, and a major that overflows it would wrap: either stops the build.
