@@ -34,7 +34,6 @@
 #![allow(non_snake_case)]
 
 use core::f64::consts::PI;
-use libm::sqrt;
 use nalgebra::Vector3;
 
 /// Smallest accepted norm of the commanded axis `sHatBdyCmd` before normalisation.
@@ -197,7 +196,7 @@ pub fn reset(parameters: &Parameters) -> Result<Module, ResetError> {
     // limit is scaled alike and the result is the same as unscaled wherever that is finite.
     let scale = inverse_binade(largest_magnitude(&axis));
     let scaled = axis * scale;
-    let norm = scaled.norm();
+    let norm = length(&scaled);
     if norm < MIN_COMMANDED_AXIS_NORM * scale {
         return Err(ResetError::CommandedAxis);
     }
@@ -225,8 +224,8 @@ fn valid_threshold(x: f64) -> bool {
 /// Memo eqs. (8)-(9): ê180 = ŝc × b1 normalised, or ŝc × b2 where ŝc is close to b1.
 fn eigen_axis_180(sHatBdyCmd: &Vector3<f64>) -> Vector3<f64> {
     let with_b1 = sHatBdyCmd.cross(&Vector3::x());
-    let e = if with_b1.norm() < EHAT180_MIN_CROSS_NORM { sHatBdyCmd.cross(&Vector3::y()) } else { with_b1 };
-    e / e.norm()
+    let e = if length(&with_b1) < EHAT180_MIN_CROSS_NORM { sHatBdyCmd.cross(&Vector3::y()) } else { with_b1 };
+    e / length(&e)
 }
 
 /// One guidance update (memo §1.2): `sun` is the sun heading `s`, `omega_BN_B` the body rate.
@@ -337,7 +336,7 @@ fn attitude_error(module: &Module, s: &Vector3<f64>, n: f64, n2: f64) -> Result<
         // §1.2.3, s ≈ ŝc: pointing is good enough, no correction.
         return Ok(AttitudeError { sigma_BR: Vector3::zeros(), phi, sunMnvrVec: None });
     }
-    let eHat = eigen_axis(module, s, &angles)?;
+    let eHat = eigen_axis(module, s, n, &angles)?;
     let sigma = eHat * angles.tan_quarter_phi(n); // eq. (3)
                                                   // For d ≥ 0, Φ ≤ π/2 and |σ| ≤ tan(π/8): only the d < 0 side can round past 1.
     let sigma_BR = if angles.d < 0.0 { onto_principal_set(sigma) } else { sigma };
@@ -355,8 +354,8 @@ struct Angles {
     q: f64,
     /// Φ ∈ [0, π] (eq. 2).
     phi: f64,
-    /// λ = ±n, the sign of d, for [`rotation_axis`].
-    lambda: f64,
+    /// s × ŝc, from [`cross_with_axis`].
+    cross: Vector3<f64>,
 }
 
 impl Angles {
@@ -377,12 +376,12 @@ impl Angles {
 /// the half-angle identities give, on either side of Φ = π/2:
 /// tan(Φ/2) = w/Q and tan(Φ/4) = w/(Q + √(2nQ)) for d ≥ 0;
 /// cot(Φ/2) = w/Q and tan(Φ/4) = Q/(w + √(2nQ)) for d < 0.
+/// w is the norm of the accurate cross product that also gives the axis ([`cross_with_axis`]).
 #[inline(always)]
 fn angles_to_commanded_axis(s: &Vector3<f64>, c: &Vector3<f64>, n: f64, n2: f64) -> Result<Angles, UpdateError> {
     let d = s.dot(c);
-    // s × ŝc, the numerator of eq. (1). Its rounding, about an ulp of n in each component,
-    // costs Φ and tan(Φ/4) no accuracy; the axis is computed more carefully (`eigen_axis`).
-    let cross = s.cross(c);
+    let lambda = if d >= 0.0 { n } else { -n };
+    let cross = cross_with_axis(s, c, lambda);
     let w2 = cross.norm_squared();
     let w = if w2 < TINY_NORM * TINY_NORM { norm_of_small(&cross) } else { sqrt(w2) };
     // |s × ŝc|² + (s·ŝc)² = |s|² |ŝc|²: a check, from values at hand, that ŝc is still the
@@ -393,8 +392,8 @@ fn angles_to_commanded_axis(s: &Vector3<f64>, c: &Vector3<f64>, n: f64, n2: f64)
     // Eq. (2): β = 2 atan(w/Q) ∈ [0, π/2] is the angle from s to the nearer of ±ŝc.
     let q = n + d.abs();
     let beta = 2.0 * atan_of_ratio(w, q);
-    let (phi, lambda) = if d >= 0.0 { (beta, n) } else { ((PI_HI - beta) + PI_LO, -n) };
-    Ok(Angles { d, w, q, phi, lambda })
+    let phi = if d >= 0.0 { beta } else { (PI_HI - beta) + PI_LO };
+    Ok(Angles { d, w, q, phi, cross })
 }
 
 /// Relative tolerance of the identity |s × ŝc|² + (s·ŝc)² = |s|² for a unit ŝc: it covers
@@ -403,26 +402,17 @@ const UNIT_AXIS_IDENTITY_TOLERANCE: f64 = 32.0 * f64::EPSILON;
 
 /// The eigen-axis ê of eq. (1) for s outside `smallAngle` of ŝc: the fixed axis of eqs.
 /// (8)-(9) within `smallAngle` of −ŝc or exactly opposite, zero where s × ŝc is zero on the
-/// ŝc side (s along ŝc to rounding: Φ = 0, no axis, so σ = 0), else the accurate form for
-/// the distance of s from −ŝc.
+/// ŝc side (s along ŝc to rounding: Φ = 0, no axis, so σ = 0), else s × ŝc normalised.
 #[inline(always)]
-fn eigen_axis(module: &Module, s: &Vector3<f64>, angles: &Angles) -> Result<Vector3<f64>, UpdateError> {
-    let c = &module.parameters.sHatBdyCmd;
-    let n = angles.lambda.abs();
+fn eigen_axis(module: &Module, s: &Vector3<f64>, n: f64, angles: &Angles) -> Result<Vector3<f64>, UpdateError> {
     if PI - angles.phi < module.parameters.smallAngle {
         // §1.2.3, s ≈ −ŝc: ê is the fixed axis of eqs. (8)-(9).
         checked_eHat180(module)
-    } else if angles.w >= NEAR_OPPOSITION * n {
-        Ok(rotation_axis(s, c, angles.lambda))
-    } else if angles.d >= 0.0 {
-        if angles.w == 0.0 {
-            Ok(Vector3::zeros())
-        } else {
-            Ok(rotation_axis(s, c, n))
-        }
+    } else if angles.d >= 0.0 || angles.w >= NEAR_OPPOSITION * n {
+        Ok(if angles.w == 0.0 { Vector3::zeros() } else { unit_vector(&angles.cross, angles.w) })
     } else {
-        // Within about 1e-14 rad of −ŝc even `rotation_axis` is not accurate enough.
-        match axis_near_opposition(s, c) {
+        // Within about 1e-14 rad of −ŝc even `cross_with_axis` is not accurate enough.
+        match axis_near_opposition(s, &module.parameters.sHatBdyCmd) {
             Some(axis) => Ok(axis),
             // Exactly opposite: no axis from eq. (1); eqs. (8)-(9) give it, whatever
             // smallAngle is.
@@ -431,8 +421,7 @@ fn eigen_axis(module: &Module, s: &Vector3<f64>, angles: &Angles) -> Result<Vect
     }
 }
 
-/// Eq. (1), ê = s × ŝc / |s × ŝc|, for s not within `NEAR_OPPOSITION` of −ŝc nor exactly
-/// along ŝc, `lambda` = n for d ≥ 0 and −n for d < 0.
+/// s × ŝc, the numerator of eq. (1), for `lambda` = n where d ≥ 0 and −n where d < 0.
 ///
 /// For Φ near π a plain cross product is not good enough: its rounding, an ulp of |s| in
 /// each component, is a direction error of about 1/sin Φ ulps. But s × ŝc = u × ŝc for
@@ -440,18 +429,16 @@ fn eigen_axis(module: &Module, s: &Vector3<f64>, angles: &Angles) -> Result<Vect
 /// of the ŝc line at distance |s| from the origin, so u is as short as s is close to that
 /// line, and u × ŝc has no cancellation. λŝc is formed exactly, as a sum of two doubles,
 /// so u is accurate to an ulp of its own size (plus about 2⁻¹⁰⁶ |s| from the last bit of
-/// λ ŝc), which leaves ê within a few ulps down to about 1e-14
-/// rad from −ŝc. The same is done for d ≥ 0, where a plain cross product would do, so that
-/// the axis takes the same instructions on either side.
+/// λ ŝc), which leaves ê within a few ulps down to about 1e-14 rad from −ŝc, and its norm
+/// w accurate for Φ and tan(Φ/4) everywhere.
 #[inline(always)]
-fn rotation_axis(s: &Vector3<f64>, c: &Vector3<f64>, lambda: f64) -> Vector3<f64> {
+fn cross_with_axis(s: &Vector3<f64>, c: &Vector3<f64>, lambda: f64) -> Vector3<f64> {
     let u = Vector3::new(
         exact_difference(s.x, lambda, c.x),
         exact_difference(s.y, lambda, c.y),
         exact_difference(s.z, lambda, c.z),
     );
-    let axis = u.cross(c);
-    unit_vector_of_small(&axis)
+    u.cross(c)
 }
 
 /// `x − a·b`, with `a·b` formed exactly (as a sum of two doubles).
@@ -462,7 +449,7 @@ fn exact_difference(x: f64, a: f64, b: f64) -> f64 {
 }
 
 /// Below this |s × ŝc| / |s| (about 1.4e-14, within about that angle of −ŝc), the axis comes
-/// from `axis_near_opposition`: `rotation_axis` keeps its error below an ulp only above it.
+/// from `axis_near_opposition`: `cross_with_axis` keeps its error below an ulp only above it.
 const NEAR_OPPOSITION: f64 = 1.4210854715202004e-14; // 2^-46
 
 /// Eq. (1) within `NEAR_OPPOSITION` of −ŝc: s × ŝc with each component an exact difference
@@ -504,23 +491,11 @@ const TWO_POW_600: f64 = 4.149515568880993e180;
 /// |v| for a vector whose components may be far below 1 (none above a few units).
 #[inline(always)]
 fn norm_of_small(v: &Vector3<f64>) -> f64 {
-    let norm = v.norm();
+    let norm = length(v);
     if norm < TINY_NORM {
-        (v * TWO_POW_600).norm() / TWO_POW_600
+        length(&(v * TWO_POW_600)) / TWO_POW_600
     } else {
         norm
-    }
-}
-
-/// v/|v| for a non-zero `v` whose components may be far below 1 (none above a few units).
-#[inline(always)]
-fn unit_vector_of_small(v: &Vector3<f64>) -> Vector3<f64> {
-    let norm_squared = v.norm_squared();
-    if norm_squared < TINY_NORM * TINY_NORM {
-        let lifted = v * TWO_POW_600;
-        lifted * (1.0 / lifted.norm())
-    } else {
-        v * (1.0 / sqrt(norm_squared))
     }
 }
 
@@ -529,7 +504,7 @@ fn unit_vector_of_small(v: &Vector3<f64>) -> Vector3<f64> {
 fn unit_vector(v: &Vector3<f64>, norm: f64) -> Vector3<f64> {
     if norm < TINY_NORM {
         let lifted = v * TWO_POW_600;
-        lifted * (1.0 / lifted.norm())
+        lifted * (1.0 / length(&lifted))
     } else {
         v * (1.0 / norm)
     }
@@ -618,18 +593,46 @@ fn difference_of_products(a: f64, b: f64, c: f64, d: f64) -> f64 {
     (ab - cd) + (ab_error - cd_error)
 }
 
-/// `a·b` as `(p, e)` with p = fl(a·b) and p + e = a·b exactly, wherever nothing underflows
-/// (Dekker's product, in plain multiplies and adds, so that it costs the same and gives the
-/// same bits on every processor, with or without a fused multiply-add). Each factor is split
-/// into halves of at most 26 significant bits each (`split_in_halves`): every partial product
-/// then has at most 52 bits and is exact, and so is their sum with −p. The result equals
-/// `(a*b, a.mul_add(b, -a*b))` bit for bit.
+/// `a·b` as `(p, e)` with p = fl(a·b) and p + e = a·b exactly wherever |p| ≥
+/// [`EXACT_PRODUCT_MIN`] (Dekker's product): each factor split into halves of at most 26
+/// significant bits (`split_in_halves`), so that every partial product has at most 52 bits
+/// and is exact, and so is their sum with −p. There e equals a fused multiply-add's
+/// fma(a, b, −p), which the processor's instruction gives in one step where it has one
+/// (build.rs). Below that size a partial product can round, and a fused multiply-add rounds
+/// differently, so every processor takes the split: the bits are the same everywhere.
 #[inline(always)]
 fn two_product(a: f64, b: f64) -> (f64, f64) {
     let p = a * b;
+    // A zero factor (ŝc's components often are) gives e = +0 either way.
+    #[cfg(sunsafepoint_hardware_fma)]
+    if (p.abs() >= EXACT_PRODUCT_MIN) | (a == 0.0) | (b == 0.0) {
+        return (p, core::f64::math::mul_add(a, b, -p));
+    }
     let ((a_high, a_low), (b_high, b_low)) = (split_in_halves(a), split_in_halves(b));
-    let e = (((a_high * b_high - p) + a_high * b_low) + a_low * b_high) + a_low * b_low;
-    (p, e)
+    (p, (((a_high * b_high - p) + a_high * b_low) + a_low * b_high) + a_low * b_low)
+}
+
+/// 2^-968: from this |a·b| up, the last bit of a·b's exact value, at least 2^-1074, is on the
+/// grid of doubles, so Dekker's partial products and the fused multiply-add are both exact.
+#[cfg(any(test, sunsafepoint_hardware_fma))]
+const EXACT_PRODUCT_MIN: f64 = 4.008336720017946e-292;
+
+/// |v|, with the square root of [`sqrt`].
+#[inline(always)]
+fn length(v: &Vector3<f64>) -> f64 {
+    sqrt(v.norm_squared())
+}
+
+/// √x, correctly rounded: the processor's instruction where it has one for doubles
+/// (build.rs), else the `libm` crate's (the instruction on x86-64 and AArch64, software
+/// elsewhere). Both give the same bits.
+#[inline(always)]
+fn sqrt(x: f64) -> f64 {
+    #[cfg(sunsafepoint_hardware_sqrt)]
+    let root = core::f64::math::sqrt(x);
+    #[cfg(not(sunsafepoint_hardware_sqrt))]
+    let root = libm::sqrt(x);
+    root
 }
 
 /// Mantissa bits below the high half of `split_in_halves`: 53 − 27 = 26 bits stay above.
@@ -729,9 +732,20 @@ mod tests {
     #[test]
     fn two_product_error_is_exact() {
         let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        // Products of ordinary size, then products from 2^-1010 to 2^-900, around
+        // EXACT_PRODUCT_MIN: exact from it up.
+        let ordinary = (0..400_000).map(|_| (full_mantissa(&mut state, 300), full_mantissa(&mut state, 300)));
+        let pairs: Vec<(f64, f64)> = ordinary.collect();
+        let mut near_underflow = Vec::new();
         for _ in 0..400_000 {
             let a = full_mantissa(&mut state, 300);
-            let b = full_mantissa(&mut state, 300);
+            let product_exponent = -1010 + (draw_bits(&mut state) % 110) as i32;
+            let b = full_mantissa(&mut state, 0) * 2f64.powi(product_exponent - a.abs().log2().floor() as i32);
+            near_underflow.push((a, b));
+        }
+        for (a, b) in
+            pairs.into_iter().chain(near_underflow.into_iter().filter(|(a, b)| (a * b).abs() >= EXACT_PRODUCT_MIN))
+        {
             let (p, e) = two_product(a, b);
             assert_eq!(p, a * b);
             let ((ma, ka), (mb, kb), (mp, kp), (me, ke)) =
@@ -776,7 +790,7 @@ mod tests {
     /// few ulps from −ŝc.
     // Verifies: SSP-ACC-8, SSP-FS-7
     #[test]
-    fn rotation_axis_is_accurate_up_to_opposition() {
+    fn axis_is_accurate_up_to_opposition() {
         let mut state = 0x2545_F491_4F6C_DD1Du64;
         let mut worst: f64 = 0.0;
         for case in 0..100_000 {
@@ -792,7 +806,8 @@ mod tests {
             if s.cross(&c).norm() < NEAR_OPPOSITION * n {
                 continue;
             }
-            let axis = rotation_axis(&s, &c, if d >= 0.0 { n } else { -n });
+            let cross = cross_with_axis(&s, &c, if d >= 0.0 { n } else { -n });
+            let axis = unit_vector(&cross, norm_of_small(&cross));
             let reference = fma_cross(&s, &c).normalize();
             worst = worst.max((axis - reference).amax());
         }

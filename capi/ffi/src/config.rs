@@ -59,14 +59,23 @@ pub struct SunSafePointConfig {
 }
 
 impl SunSafePointConfig {
-    /// The user-set parameters as the core sees them.
-    pub fn parameters(&self) -> Parameters {
-        Parameters {
-            sHatBdyCmd: Vector3::from(self.sHatBdyCmd),
-            minUnitMag: self.minUnitMag,
-            smallAngle: self.smallAngle,
-            omega_RN_B: Vector3::from(self.omega_RN_B),
-            sunAxisSpinRate: self.sunAxisSpinRate,
+    /// The user-set parameters of the config at `config`, as the core sees them, read field
+    /// by field (an update reads only what it uses: no copy of the telemetry).
+    ///
+    /// # Safety
+    /// `config` is non-NULL, aligned and valid for reads, and no other thread writes it.
+    #[inline(always)]
+    pub(crate) unsafe fn parameters_at(config: *const Self) -> Parameters {
+        // SAFETY: the caller's guarantees; each read copies one field, so no reference to
+        // the caller's memory exists.
+        unsafe {
+            Parameters {
+                sHatBdyCmd: Vector3::from((*config).sHatBdyCmd),
+                minUnitMag: (*config).minUnitMag,
+                smallAngle: (*config).smallAngle,
+                omega_RN_B: Vector3::from((*config).omega_RN_B),
+                sunAxisSpinRate: (*config).sunAxisSpinRate,
+            }
         }
     }
 }

@@ -145,10 +145,9 @@ pub unsafe extern "C" fn SunSafePoint_reset(config: *mut SunSafePointConfig, cal
     let _ = callTime;
     let config = checked!(config);
     // SAFETY: non-NULL and aligned (checked above); the caller guarantees that it points to
-    // a valid config that no other thread accesses during the call. Read by value: no
-    // reference to it exists.
-    let stored = unsafe { config.read() };
-    match guidance::reset(&stored.parameters()) {
+    // a valid config that no other thread accesses during the call.
+    let parameters = unsafe { SunSafePointConfig::parameters_at(config) };
+    match guidance::reset(&parameters) {
         Ok(module) => {
             // SAFETY: as above, and valid for writes; whole fields written through the raw
             // pointer.
@@ -283,13 +282,22 @@ unsafe fn update_with_rate<M>(
     let config = checked!(config);
     // 2. The inputs, by value.
     // SAFETY: each pointer is non-NULL and aligned (checked above) and valid for reads (the
-    // caller's guarantee); each read copies a field or the whole struct, so no reference to
-    // caller memory exists and the buffers may overlap one another.
-    let (omega_BN_B, sun, stored) = unsafe { (rate_of(imuInMsg), (*sunDirectionInMsg).vehSunPntBdy, config.read()) };
-    if stored.resetState != SUNSAFEPOINT_RESET_DONE {
+    // caller's guarantee); each read copies one field, so no reference to caller memory
+    // exists and the buffers may overlap one another. The telemetry is not read: an update
+    // only writes it.
+    let (omega_BN_B, sun, reset_state, parameters, eHat180_B) = unsafe {
+        (
+            rate_of(imuInMsg),
+            (*sunDirectionInMsg).vehSunPntBdy,
+            (*config).resetState,
+            SunSafePointConfig::parameters_at(config),
+            (*config).eHat180_B,
+        )
+    };
+    if reset_state != SUNSAFEPOINT_RESET_DONE {
         return SUNSAFEPOINT_STATUS_NOT_RESET;
     }
-    let module = match Module::from_reset_state(stored.parameters(), Vector3::from(stored.eHat180_B)) {
+    let module = match Module::from_reset_state(parameters, Vector3::from(eHat180_B)) {
         Ok(module) => module,
         Err(error) => return reset_status(error),
     };

@@ -1,0 +1,57 @@
+// Chooses how the core takes square roots and exact products (src/guidance.rs, `sqrt` and
+// `two_product`): with the processor's instructions where the target has them and the
+// compiler lets `core` reach them (`core::f64::math`, unstable: a nightly compiler, or
+// RUSTC_BOOTSTRAP=1 as `-Zbuild-std` needs anyway), else the `libm` crate's sqrt and
+// Dekker's product. Every choice gives the same bits; only the instruction count differs.
+use std::env;
+use std::process::Command;
+
+fn main() {
+    println!("cargo::rustc-check-cfg=cfg(sunsafepoint_hardware_sqrt, sunsafepoint_hardware_fma)");
+    println!("cargo::rerun-if-changed=build.rs");
+    println!("cargo::rerun-if-env-changed=RUSTC_BOOTSTRAP");
+    if !compiler_has_core_float_math() {
+        return;
+    }
+    let arch = env::var("CARGO_CFG_TARGET_ARCH").unwrap_or_default();
+    let features = env::var("CARGO_CFG_TARGET_FEATURE").unwrap_or_default();
+    let has = |feature: &str| features.split(',').any(|f| f == feature);
+    let (sqrt, fma) = match arch.as_str() {
+        // Double-precision VFP (vsqrt.f64); a fused multiply-add from VFPv4 on, which every
+        // M-profile FPU with doubles has (FPv5: Cortex-M7, M55, M85).
+        "arm" => (has("vfp2"), has("vfp4") || has("fp-armv8") || (has("mclass") && has("vfp2"))),
+        // The D extension: fsqrt.d and fmadd.d.
+        "riscv32" | "riscv64" => (has("d"), has("d")),
+        // fmadd is in every PowerPC FPU (not in the SPE cores); fsqrt is optional (the
+        // 750/RAD750 lacks it), so the square root stays the libm crate's.
+        "powerpc" | "powerpc64" => (false, !has("spe") && !has("soft-float")),
+        // SPARC V8 has fsqrtd, and no fused multiply-add.
+        "sparc" | "sparc64" => (!has("soft-float"), false),
+        // The libm crate already uses sqrtsd; vfmadd only where the build enables FMA.
+        "x86" | "x86_64" => (false, has("fma")),
+        _ => (false, false),
+    };
+    if sqrt {
+        println!("cargo::rustc-cfg=sunsafepoint_hardware_sqrt");
+    }
+    if fma {
+        println!("cargo::rustc-cfg=sunsafepoint_hardware_fma");
+    }
+}
+
+/// Whether this compiler accepts `#![feature(core_float_math)]` with the functions used.
+fn compiler_has_core_float_math() -> bool {
+    let out_dir = env::var("OUT_DIR").expect("Cargo sets OUT_DIR");
+    let probe = format!("{out_dir}/core_float_math_probe.rs");
+    let source = "#![no_std]\n#![feature(core_float_math)]\n\
+                  pub fn f(x: f64) -> f64 { core::f64::math::mul_add(core::f64::math::sqrt(x), x, x) }\n";
+    if std::fs::write(&probe, source).is_err() {
+        return false;
+    }
+    let rustc = env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    Command::new(rustc)
+        .args(["--edition=2021", "--crate-type=lib", "--emit=metadata", "--out-dir", &out_dir, &probe])
+        .output()
+        .map(|output| output.status.success())
+        .unwrap_or(false)
+}
