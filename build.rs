@@ -7,15 +7,29 @@ use std::env;
 use std::process::Command;
 
 fn main() {
-    println!("cargo::rustc-check-cfg=cfg(sunsafepoint_hardware_sqrt, sunsafepoint_hardware_fma)");
+    println!(
+        "cargo::rustc-check-cfg=cfg(sunsafepoint_hardware_double, sunsafepoint_hardware_sqrt, sunsafepoint_hardware_fma)"
+    );
     println!("cargo::rerun-if-changed=build.rs");
     println!("cargo::rerun-if-env-changed=RUSTC_BOOTSTRAP");
-    if !compiler_has_core_float_math() {
-        return;
-    }
     let arch = env::var("CARGO_CFG_TARGET_ARCH").unwrap_or_default();
     let features = env::var("CARGO_CFG_TARGET_FEATURE").unwrap_or_default();
     let has = |feature: &str| features.split(',').any(|f| f == feature);
+    // Doubles in hardware: which finiteness test is cheaper (`all_finite`).
+    let hardware_double = match arch.as_str() {
+        "arm" => has("vfp2"),
+        "riscv32" | "riscv64" => has("d"),
+        "powerpc" | "powerpc64" | "sparc" | "sparc64" => !has("spe") && !has("soft-float"),
+        "x86" | "x86_64" => has("sse2"),
+        "aarch64" => has("neon"),
+        _ => false,
+    };
+    if hardware_double {
+        println!("cargo::rustc-cfg=sunsafepoint_hardware_double");
+    }
+    if !compiler_has_core_float_math() {
+        return;
+    }
     let (sqrt, fma) = match arch.as_str() {
         // Double-precision VFP (vsqrt.f64); a fused multiply-add from VFPv4 on, which every
         // M-profile FPU with doubles has (FPv5: Cortex-M7, M55, M85).

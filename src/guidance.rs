@@ -603,9 +603,12 @@ fn difference_of_products(a: f64, b: f64, c: f64, d: f64) -> f64 {
 #[inline(always)]
 fn two_product(a: f64, b: f64) -> (f64, f64) {
     let p = a * b;
-    // A zero factor (ŝc's components often are) gives e = +0 either way.
+    // A zero factor (ŝc's components often are zero) makes an exact zero, e = +0 either way.
+    if (a == 0.0) | (b == 0.0) {
+        return (p, 0.0);
+    }
     #[cfg(sunsafepoint_hardware_fma)]
-    if (p.abs() >= EXACT_PRODUCT_MIN) | (a == 0.0) | (b == 0.0) {
+    if p.abs() >= EXACT_PRODUCT_MIN {
         return (p, core::f64::math::mul_add(a, b, -p));
     }
     let ((a_high, a_low), (b_high, b_low)) = (split_in_halves(a), split_in_halves(b));
@@ -669,10 +672,17 @@ fn largest_magnitude(v: &Vector3<f64>) -> f64 {
     larger(larger(v.x.abs(), v.y.abs()), v.z.abs())
 }
 
-/// True when no component of the vectors is NaN or infinite.
+/// True when no component of the vectors is NaN or infinite. With doubles in hardware
+/// (build.rs), from x·0, which is ±0 for every finite x and NaN for any other: one comparison
+/// of the sum tests every component, where a class test of each moves it to integer
+/// registers. With doubles in software, a multiplication costs more than that class test.
 #[inline(always)]
 fn all_finite(vectors: &[&Vector3<f64>]) -> bool {
-    vectors.iter().all(|v| v.x.is_finite() & v.y.is_finite() & v.z.is_finite())
+    #[cfg(sunsafepoint_hardware_double)]
+    let finite = vectors.iter().fold(0.0, |sum, v| sum + (v.x * 0.0 + v.y * 0.0 + v.z * 0.0)) == 0.0;
+    #[cfg(not(sunsafepoint_hardware_double))]
+    let finite = vectors.iter().all(|v| v.x.is_finite() & v.y.is_finite() & v.z.is_finite());
+    finite
 }
 
 #[cfg(test)]
