@@ -385,8 +385,9 @@ fn angles_to_commanded_axis(s: &Vector3<f64>, c: &Vector3<f64>, n: f64, n2: f64)
     let w2 = cross.norm_squared();
     let w = if w2 < TINY_NORM * TINY_NORM { norm_of_small(&cross) } else { sqrt(w2) };
     // |s × ŝc|² + (s·ŝc)² = |s|² |ŝc|²: a check, from values at hand, that ŝc is still the
-    // unit vector reset left.
-    if !(0.0..=UNIT_AXIS_IDENTITY_TOLERANCE * n2).contains(&(w2 + d * d - n2).abs()) {
+    // unit vector reset left (a NaN, from an axis edited to one, fails the comparison).
+    let axis_is_unit = (w2 + d * d - n2).abs() <= UNIT_AXIS_IDENTITY_TOLERANCE * n2;
+    if !axis_is_unit {
         return Err(UpdateError::CommandedAxis);
     }
     // Eq. (2): β = 2 atan(w/Q) ∈ [0, π/2] is the angle from s to the nearer of ±ŝc.
@@ -603,8 +604,9 @@ fn difference_of_products(a: f64, b: f64, c: f64, d: f64) -> f64 {
 #[inline(always)]
 fn two_product(a: f64, b: f64) -> (f64, f64) {
     let p = a * b;
-    // A zero factor (ŝc's components often are zero) makes an exact zero, e = +0 either way.
-    if (a == 0.0) | (b == 0.0) {
+    // A zero product (ŝc's components often are zero) takes +0 as its error on every
+    // processor (exact for a zero factor; a product below 2^-1075 only loses its sign).
+    if p == 0.0 {
         return (p, 0.0);
     }
     #[cfg(sunsafepoint_hardware_fma)]
