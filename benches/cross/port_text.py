@@ -13,57 +13,34 @@ Prints one line: .text and .rodata in bytes, with the share of each part.
 
 import collections
 import os
-import re
 import sys
 
-INPUT = re.compile(r"^ (\S+)?\s+0x([0-9a-f]+)\s+0x([0-9a-f]+)\s+(\S.*)$")
-OUTPUT = re.compile(r"^(\.\S+)")
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, os.pardir, "tests"))
+from link_map import input_sections  # noqa: E402  (tests/link_map.py)
 
 
-def part_of(section, source, bare_metal):
-    if section and section.endswith(".memo_update_messages"):
+def part_of(section, bare_metal):
+    if section.name and section.name.endswith(".memo_update_messages"):
         return "transcription"
-    if "(" not in source:
-        return None
-    archive, member = os.path.basename(source.split("(")[0]), source.split("(")[1]
-    if archive == "libm.a":
+    if section.archive == "libm.a":
         return "libm"
-    if archive == "libgcc.a":
+    if section.archive == "libgcc.a":
         return "libgcc"
-    if bare_metal and archive.startswith("libc") and "memcpy" not in member and "memset" not in member:
+    if (bare_metal and section.archive and section.archive.startswith("libc")
+            and "memcpy" not in section.member and "memset" not in section.member):
         return "libc"
     return None
 
 
 def main(link_map, bare_metal):
     sizes = collections.Counter()
-    in_layout, output = False, None
-    pending = None
-    with open(link_map, encoding="utf-8", errors="replace") as lines:
-        for line in lines:
-            line = line.rstrip("\n")
-            if line.startswith("Linker script and memory map"):
-                in_layout = True
-                continue
-            if not in_layout:
-                continue
-            heading = OUTPUT.match(line)
-            if heading:
-                output = heading.group(1)
-                continue
-            # A long section name is printed alone, its address, size and source on the next line.
-            if pending is None and re.match(r"^ \.\S+$", line):
-                pending = line.strip()
-                continue
-            match = INPUT.match(line if pending is None else f" {pending} {line.strip()}")
-            section = pending if pending is not None else (match.group(1) if match else None)
-            pending = None
-            if not match or output not in (".text", ".rodata"):
-                continue
-            part = part_of(section, match.group(4), bare_metal)
-            if part:
-                kind = ".rodata" if section and section.startswith(".rodata") else output
-                sizes[kind, part] += int(match.group(3), 16)
+    for section in input_sections(link_map):
+        if section.output not in (".text", ".rodata"):
+            continue
+        part = part_of(section, bare_metal)
+        if part:
+            kind = ".rodata" if section.name and section.name.startswith(".rodata") else section.output
+            sizes[kind, part] += section.size
     parts = ("transcription", "libm", "libgcc", "libc")
     text = sum(sizes[".text", p] for p in parts)
     if sizes[".text", "transcription"] == 0:

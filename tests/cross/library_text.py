@@ -11,36 +11,20 @@ counts them: input sections from the archive's members, after --gc-sections.
 
 import collections
 import os
-import re
 import sys
 
-INPUT = re.compile(r"^ (\S+)?\s+0x([0-9a-f]+)\s+0x([0-9a-f]+)\s+(\S.*)$")
-OUTPUT = re.compile(r"^(\.\S+)")
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir))
+from link_map import input_sections  # noqa: E402  (tests/link_map.py)
 
 
 def main(link_map, archive):
     name = os.path.basename(archive)
     sizes = collections.Counter()
-    in_layout, output = False, None
-    with open(link_map, encoding="utf-8", errors="replace") as lines:
-        for line in lines:
-            line = line.rstrip("\n")
-            if line.startswith("Linker script and memory map"):
-                in_layout = True
-                continue
-            heading = OUTPUT.match(line)
-            if not in_layout:
-                continue
-            if heading:
-                output = heading.group(1)
-                continue
-            match = INPUT.match(line)
-            if match and output in (".text", ".rodata"):
-                source = match.group(4)
-                if "(" in source and os.path.basename(source.split("(")[0]) == name:
-                    member = "builtins" if "compiler_builtins" in source else "library"
-                    section = ".rodata" if match.group(1) and match.group(1).startswith(".rodata") else output
-                    sizes[section, member] += int(match.group(3), 16)
+    for section in input_sections(link_map):
+        if section.output in (".text", ".rodata") and section.archive == name:
+            member = "builtins" if "compiler_builtins" in section.member else "library"
+            kind = ".rodata" if section.name and section.name.startswith(".rodata") else section.output
+            sizes[kind, member] += section.size
     text = sizes[".text", "library"] + sizes[".text", "builtins"]
     if text == 0:
         sys.exit(f"no code of {archive} in {link_map}")

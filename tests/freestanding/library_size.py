@@ -19,9 +19,9 @@ import os
 import re
 import sys
 
-# " .text.name  0xADDRESS  0xSIZE  file" (the name may stand alone on the line before).
-INPUT = re.compile(r"^ (\S+)?\s+0x([0-9a-f]+)\s+0x([0-9a-f]+)\s+(\S.*)$")
-OUTPUT = re.compile(r"^(\.\S+)")
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir))
+from link_map import input_sections  # noqa: E402  (tests/link_map.py)
+
 # Sections that are not loaded into the program's memory.
 NOT_LOADED = re.compile(r"^\.(comment|debug|note\.GNU-stack|gnu\.warning)")
 
@@ -30,24 +30,9 @@ def library_bytes(link_map, archive):
     """Output section -> bytes of input sections from `archive`'s members."""
     name = os.path.basename(archive)
     sizes = collections.Counter()
-    in_layout, output = False, None
-    with open(link_map, encoding="utf-8", errors="replace") as lines:
-        for line in lines:
-            line = line.rstrip("\n")
-            if line.startswith("Linker script and memory map"):
-                in_layout = True  # sections listed before this line were discarded
-                continue
-            if not in_layout:
-                continue
-            heading = OUTPUT.match(line)
-            if heading:
-                output = heading.group(1)
-                continue
-            match = INPUT.match(line)
-            if match and output and not NOT_LOADED.match(output):
-                source = match.group(4)  # "path/libsunsafepoint.a(member.o)" for a member
-                if "(" in source and os.path.basename(source.split("(")[0]) == name:
-                    sizes[output] += int(match.group(3), 16)
+    for section in input_sections(link_map):
+        if section.output and not NOT_LOADED.match(section.output) and section.archive == name:
+            sizes[section.output] += section.size
     return sizes
 
 
