@@ -126,7 +126,18 @@ def unzipped(fmu_file, tmp_path_factory):
     return extract(str(fmu_file), unzipdir=str(tmp_path_factory.mktemp("fmu")))
 
 
-class Instance:
+class Driver:
+    """What the FMI 2.0 and 3.0 drivers share: `slave`, FMPy's FMU2Slave or FMU3Slave."""
+
+    def call(self, function, *args):
+        """An FMI function's status (FMPy raises on fmi2Error and fmi3Error; this returns it)."""
+        try:
+            return getattr(self.slave, function)(*args)
+        except FMICallException as error:
+            return error.status
+
+
+class Instance(Driver):
     """One FMU instance driven through FMPy's low-level FMU2Slave, with a logger that keeps
     every message and memory callbacks that count what is allocated and freed."""
 
@@ -165,13 +176,6 @@ class Instance:
                                modelIdentifier=model.coSimulation.modelIdentifier, instanceName=name)
         self.slave.instantiate(callbacks=self.callbacks, loggingOn=loggingOn)
         self.c = self.slave.component
-
-    def call(self, function, *args):
-        """An FMI function's status (FMPy raises on fmi2Error; this returns it)."""
-        try:
-            return getattr(self.slave, function)(*args)
-        except FMICallException as error:
-            return error.status
 
     def set(self, values):
         names = list(values)
@@ -721,7 +725,7 @@ def test_safe_mode_closed_loop_through_the_fmu_matches_the_c_loop(model, unzippe
 
 # ---- FMI 3.0 Co-Simulation: sunsafepoint-fmi3.fmu, from the same sources ----
 
-class Instance3:
+class Instance3(Driver):
     """One instance of the FMI 3.0 FMU through FMPy's FMU3Slave, keeping every log message."""
 
     def __init__(self, model, unzipped, name="sunsafepoint"):
@@ -738,12 +742,6 @@ class Instance3:
                                modelIdentifier=model.coSimulation.modelIdentifier, instanceName=name)
         self.slave.instantiate(logMessage=log_message)
         self.c = self.slave.component
-
-    def call(self, function, *args):
-        try:
-            return getattr(self.slave, function)(*args)
-        except FMICallException as error:
-            return error.status
 
     def set(self, values):
         names = list(values)
