@@ -15,7 +15,7 @@
  *    saved registers, locals, callees').
  *
  * Prints, per branch, "stack BRANCH BYTES" (the most over the inputs) and a checksum line.
- * Uses the start code of tests/cross (cross_test_main is its entry point). */
+ * Uses the cross test's start code (c_tests/cross; cross_test_main is its entry point). */
 #define _DEFAULT_SOURCE /* M_PI in <math.h> */
 #include <stddef.h>
 #include <stdint.h>

@@ -11,14 +11,14 @@
 #
 # The libraries are built as tests/cross/run.sh builds them (Debian's Rust, -Zbuild-std=core,
 # the same target directory, so one build serves both). benches/cross/bench.c is linked
-# twice per target with the start code of tests/cross: with the library (-DBENCH_OURS,
-# -nostdlib on bare metal) and with the transcription (-DBENCH_PORT, the target's libm:
-# newlib nano on ARM, glibc static on PowerPC and RISC-V), both compiled with the same
-# flags (-O2 -ffp-contract=off). Each image runs once under QEMU with
-# -singlestep -d exec,nochain -D LOG (one log line per executed instruction);
-# count_instructions.py counts each update between the two marker functions. The same run
-# prints the stack bytes each update wrote (painting). The libraries' .text comes from the
-# link map (tests/cross/library_text.py), the port's from port_text.py.
+# twice per target with the cross test's start code (c_tests/cross; on the Cortex-M, the
+# bare-metal example's): with the library (-DBENCH_OURS, -nostdlib on bare metal) and with
+# the transcription (-DBENCH_PORT, the target's libm: newlib nano on ARM, glibc static on
+# PowerPC and RISC-V), both compiled with the same flags (-O2 -ffp-contract=off). Each image
+# runs once under QEMU with -singlestep -d exec,nochain -D LOG (one log line per executed
+# instruction); count_instructions.py counts each update between the two marker functions.
+# The same run prints the stack bytes each update wrote (painting). The libraries' .text
+# comes from the link map (tests/cross/library_text.py), the port's from port_text.py.
 # Results in target/cross/bench/; the tables on standard output.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -38,15 +38,15 @@ gcc -std=c99 -O2 -Ibenches/c -Iinclude benches/cross/make_inputs.c -lm -o "$out/
 "$out/make_inputs" "$inputs" > "$out/inputs.h"
 
 # ---- Images --------------------------------------------------------------------------------
-cflags=(-std=c99 -O2 -Wall -Wextra -Werror -ffp-contract=off -Iinclude -Ibenches/c -Itests/cross -I"$out"
+cflags=(-std=c99 -O2 -Wall -Wextra -Werror -ffp-contract=off -Iinclude -Ibenches/c -Ic_tests/cross -I"$out"
     -ffunction-sections -fdata-sections)
 bare=(-fno-unwind-tables -fno-asynchronous-unwind-tables -Wl,--gc-sections -Wl,--no-warn-execstack
     -Wl,--build-id=none)
-cortex_m=(-mthumb -mfloat-abi=hard tests/cross/cortex_m.c -T tests/cross/cortex_m.ld "${bare[@]}")
+cortex_m=(-mthumb -mfloat-abi=hard c_tests/cross/cortex_m.c -T examples/bare-metal/link.ld "${bare[@]}")
 m4f=(-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 "${cortex_m[@]}")
 m7=(-mcpu=cortex-m7 -mfpu=fpv5-d16 "${cortex_m[@]}")
-leon3=(-m32 -mcpu=leon3 -fno-pie -no-pie -static -T tests/cross/leon3.ld tests/cross/leon3.c "${bare[@]}")
-hosted=(-static -Wl,--gc-sections tests/cross/hosted.c)
+leon3=(-m32 -mcpu=leon3 -fno-pie -no-pie -static -T c_tests/cross/leon3.ld c_tests/cross/leon3.c "${bare[@]}")
+hosted=(-static -Wl,--gc-sections c_tests/cross/hosted.c)
 # newlib nano's libm (and the libc members it needs) for the port on the Cortex-M; no start files.
 newlib=(--specs=nano.specs -nostartfiles)
 

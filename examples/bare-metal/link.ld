@@ -1,4 +1,5 @@
-/* Memory map of QEMU's mps2-an386 (Cortex-M4F): code memory at 0, RAM at 0x20000000. */
+/* Memory map of QEMU's mps2-an386 (Cortex-M4F) and mps2-an500 (Cortex-M7): code memory at 0,
+ * RAM at 0x20000000. */
 MEMORY
 {
     CODE (rx) : ORIGIN = 0x00000000, LENGTH = 4M

@@ -8,7 +8,7 @@
 #   powerpc-unknown-linux-gnu             32-bit big-endian PowerPC          qemu-ppc (static program)
 #   sparc-unknown-none-elf, leon3         SPARC V8 LEON3 (big-endian)        qemu-system-sparc -M leon3_generic
 #   riscv64gc-unknown-linux-gnu           RISC-V RV64GC                      qemu-riscv64 (static program)
-# links tests/cross/check.c (the memo checks 1-7 and 50,000 hashed cases) for each with
+# links c_tests/cross/check.c (the memo checks 1-7 and 50,000 hashed cases) for each with
 # -Wl,--gc-sections, runs it, and compares its output line for line with the same program
 # built for x86-64 against the host's `cargo build --release` library: every case's
 # status, output message and config must be bit-identical. Expected values are never
@@ -51,13 +51,13 @@ build_done=$SECONDS
 cflags=(-std=c99 -O2 -Wall -Wextra -Werror -ffp-contract=off -Iinclude -ffunction-sections -fdata-sections)
 bare=(-ffreestanding -nostdlib -fno-unwind-tables -fno-asynchronous-unwind-tables -Wl,--gc-sections
     -Wl,--no-warn-execstack -Wl,--build-id=none)
-src=(tests/cross/check.c)
+src=(c_tests/cross/check.c)
 
 mkdir -p "$out/host"
 rm -f "$out/host/cross_check" "$out/host/out.txt"
 host_cases=0
 failed=0
-if ! gcc "${cflags[@]}" "${src[@]}" tests/cross/hosted.c target/release/libsunsafepoint.a -o "$out/host/cross_check" \
+if ! gcc "${cflags[@]}" "${src[@]}" c_tests/cross/hosted.c target/release/libsunsafepoint.a -o "$out/host/cross_check" \
     > "$out/host/link.txt" 2>&1; then
     failed=1
     echo "FAIL x86_64-unknown-linux-gnu (the host): the test program does not link"
@@ -138,7 +138,7 @@ link_failed() {
     grep -E "undefined reference|error" "$out/$1/link.txt" | head -5 | sed 's/^/    /'
 }
 
-cortex_m=(-mthumb -mfloat-abi=hard tests/cross/cortex_m.c -T tests/cross/cortex_m.ld)
+cortex_m=(-mthumb -mfloat-abi=hard c_tests/cross/cortex_m.c -T examples/bare-metal/link.ld)
 semihosting=(-nographic -monitor none -serial null -semihosting-config enable=on,target=native,chardev=console)
 
 t=$SECONDS
@@ -156,20 +156,20 @@ if link m7 arm-none-eabi-gcc -mcpu=cortex-m7 -mfpu=fpv5-d16 "${cortex_m[@]}" "${
 else link_failed m7 "thumbv7em-none-eabihf+fp64" Cortex-M7 "qemu-system-arm -M mps2-an500"; fi
 
 t=$SECONDS
-if link ppc powerpc-linux-gnu-gcc -static -Wl,--gc-sections "${src[@]}" tests/cross/hosted.c; then
+if link ppc powerpc-linux-gnu-gcc -static -Wl,--gc-sections "${src[@]}" c_tests/cross/hosted.c; then
     check ppc powerpc-unknown-linux-gnu "PowerPC 32 BE" "qemu-ppc" "$t" qemu-ppc "$out/ppc/cross_check.elf"
 else link_failed ppc powerpc-unknown-linux-gnu "PowerPC 32 BE" "qemu-ppc"; fi
 
 t=$SECONDS
 # The LEON3 program shuts QEMU down itself (ta 0 with traps disabled).
-if link leon3 sparc64-linux-gnu-gcc -m32 -mcpu=leon3 -fno-pie -no-pie -static -T tests/cross/leon3.ld "${bare[@]}" \
-    "${src[@]}" tests/cross/leon3.c; then
+if link leon3 sparc64-linux-gnu-gcc -m32 -mcpu=leon3 -fno-pie -no-pie -static -T c_tests/cross/leon3.ld "${bare[@]}" \
+    "${src[@]}" c_tests/cross/leon3.c; then
     check leon3 sparc-unknown-none-elf "SPARC V8 LEON3" "qemu-system-sparc -M leon3_generic" "$t" \
         qemu-system-sparc -M leon3_generic -nographic -monitor none -kernel "$out/leon3/cross_check.elf"
 else link_failed leon3 sparc-unknown-none-elf "SPARC V8 LEON3" "qemu-system-sparc -M leon3_generic"; fi
 
 t=$SECONDS
-if link riscv64 riscv64-linux-gnu-gcc -static -Wl,--gc-sections "${src[@]}" tests/cross/hosted.c; then
+if link riscv64 riscv64-linux-gnu-gcc -static -Wl,--gc-sections "${src[@]}" c_tests/cross/hosted.c; then
     check riscv64 riscv64gc-unknown-linux-gnu "RISC-V RV64GC" "qemu-riscv64" "$t" qemu-riscv64 "$out/riscv64/cross_check.elf"
 else link_failed riscv64 riscv64gc-unknown-linux-gnu "RISC-V RV64GC" "qemu-riscv64"; fi
 

@@ -1,6 +1,6 @@
 # The installed package and the ways downstream builds consume it. `install.prefix` runs
 # `cmake --install` into a fresh prefix under the build tree and checks what it laid out;
-# the consumer tests then build tests/consumers against it (find_package), from the source
+# the consumer tests then build c_tests/consumers against it (find_package), from the source
 # tree (add_subdirectory), and with plain `cc` and pkg-config, and run the result.
 if(NOT SUNSAFEPOINT_INSTALL)
   return()
@@ -9,7 +9,7 @@ endif()
 set(_prefix "${CMAKE_CURRENT_BINARY_DIR}/prefix")
 set(_work "${CMAKE_CURRENT_BINARY_DIR}/work")
 set(_consumer_args
-  -DCONSUMER_SOURCE_DIR=${PROJECT_SOURCE_DIR}/tests/consumers
+  -DCONSUMER_SOURCE_DIR=${PROJECT_SOURCE_DIR}/c_tests/consumers
   -DSUNSAFEPOINT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
   -DPREFIX=${_prefix}
   -DVERSION=${PROJECT_VERSION}
@@ -37,7 +37,7 @@ foreach(linkage shared static)
   add_test(NAME consumer.pkg_config.${linkage}
     COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/pkg_config.sh" ${linkage}
             "${_prefix}/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "${CMAKE_C_COMPILER}"
-            "${PROJECT_SOURCE_DIR}/tests/consumers/consumer.c" "${_work}/pkg_config" "${PROJECT_VERSION}"
+            "${PROJECT_SOURCE_DIR}/c_tests/consumers/consumer.c" "${_work}/pkg_config" "${PROJECT_VERSION}"
             "${CMAKE_OBJDUMP}")
   set_tests_properties(consumer.pkg_config.${linkage} PROPERTIES FIXTURES_REQUIRED sunsafepoint_prefix)
 endforeach()

@@ -51,7 +51,7 @@ EXPORTS = sorted("""fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2
     fmi2GetRealOutputDerivatives fmi2DoStep fmi2CancelStep fmi2GetStatus fmi2GetRealStatus
     fmi2GetIntegerStatus fmi2GetBooleanStatus fmi2GetStringStatus""".split())
 
-# The memo's nominal case (section 5, c_tests/memo_check.h) and its seven checks.
+# The memo's nominal case (section 5, c_tests/memo/memo_check.h) and its seven checks.
 NOMINAL = dict(sHatBdyCmd=(0.0, 0.0, 1.0), minUnitMag=0.1, smallAngle=0.01 * math.pi / 180.0,
                omega_RN_B=(0.0, 0.0, 0.1), sunAxisSpinRate=0.0)
 NOMINAL_OMEGA = (0.01, 0.50, -0.20)
@@ -280,7 +280,7 @@ def test_model_description_is_valid_and_complete(fmu_file, model):
 
 @pytest.mark.parametrize("check", sorted(MEMO_CHECKS))
 def test_memo_checks_through_simulate_fmu_match_the_c_library(fmu_file, library, check):
-    """The memo's seven checks (c_tests/check1..check7), run through FMPy's simulate_fmu
+    """The memo's seven checks (c_tests/memo/check1..check7), run through FMPy's simulate_fmu
     with input tables over several steps, give outputs identical bit for bit to the C
     library's (ctypes, same call sequence), and the memo's values within 1e-12.
     Verifies: SSP-FMI-3"""

@@ -12,15 +12,15 @@ cd "$(dirname "$0")/../.."
 # The deliverable C: the header, and the Simulink glue that goes into a model. Then the
 # test programs. Not analysed: benches/c (a baseline that transcribes Basilisk's own
 # module, kept in Basilisk's shape so that the comparison is fair; not built by the tests)
-# and tests/abi/cxx_program.cpp (C++, outside MISRA C). tests/abi/layout_basilisk.c is
+# and c_tests/abi/cxx_program.cpp (C++, outside MISRA C). c_tests/abi/layout_basilisk.c is
 # analysed on its own: it includes Basilisk's payload headers, whose typedefs carry our
 # header's names on purpose (the layout comparison), which would otherwise show as
 # cross-file name clashes (rules 5.6, 5.7) between two programs that are never linked;
-# so is tests/abi/basilisk_headers.c, once for each include order it is built with.
-sources=(include/sunsafepoint.h examples/simulink/*.c c_tests/*.c tests/consumers/*.c tests/freestanding/*.c)
-for source in tests/abi/*.c; do
+# so is c_tests/abi/basilisk_headers.c, once for each include order it is built with.
+sources=(include/sunsafepoint.h examples/simulink/*.c c_tests/memo/*.c c_tests/consumers/*.c c_tests/freestanding/*.c)
+for source in c_tests/abi/*.c; do
     case "$source" in
-        tests/abi/layout_basilisk.c | tests/abi/basilisk_headers.c) ;;
+        c_tests/abi/layout_basilisk.c | c_tests/abi/basilisk_headers.c) ;;
         *) sources+=("$source") ;;
     esac
 done
@@ -40,7 +40,7 @@ analyse() {
     cppcheck --quiet --error-exitcode=1 --std=c99 --platform=unix64 \
         --enable=warning,style,performance,portability,information \
         --addon=misra --suppressions-list=tests/static_analysis/misra-deviations.txt \
-        --suppress=missingIncludeSystem -I include -I examples/simulink -I c_tests -I tests/abi \
+        --suppress=missingIncludeSystem -I include -I examples/simulink -I c_tests/memo -I c_tests/abi \
         --template='{file}:{line}:{column}: {severity}: {id}: {message}' "$@" 2> "$findings" || status=$?
     if [ "$status" -ne 0 ] || [ -s "$findings" ]; then
         cat "$findings" >&2
@@ -59,13 +59,12 @@ case "$version" in
 esac
 # An unmatched deviation (information: unmatchedSuppression) fails the first run.
 analyse "${sources[@]}"
-# On its own, layout_basilisk.c uses layout.h's anonymous enum constant only as an array
-# size, which the addon reads as an unused tag (rule 2.4; see docs/verification.md).
-analyse --suppress=unmatchedSuppression \
-    --suppress="*:$bsk_payloads/*" --suppress=misra-c2012-2.4:tests/abi/layout.h \
-    -I "$bsk_payloads" tests/abi/layout_basilisk.c
+# layout.h's anonymous enum constant serves only as an array size, which the addon may read
+# as an unused tag (rule 2.4, listed for layout.h; see docs/verification.md).
+analyse --suppress=unmatchedSuppression --suppress="*:$bsk_payloads/*" \
+    -I "$bsk_payloads" c_tests/abi/layout_basilisk.c
 for basilisk_first in 0 1; do
     analyse --suppress=unmatchedSuppression --suppress="*:$bsk_payloads/*" \
-        -I "$bsk_payloads/../.." -DBASILISK_FIRST=$basilisk_first tests/abi/basilisk_headers.c
+        -I "$bsk_payloads/../.." -DBASILISK_FIRST=$basilisk_first c_tests/abi/basilisk_headers.c
 done
 echo "cppcheck: no finding outside the listed MISRA deviations ($(( ${#sources[@]} + 2 )) files)"

@@ -10,15 +10,15 @@
 # 1. tests/windows/build.sh builds the Windows library (target/windows/dist/: sunsafepoint.dll,
 #    its import libraries libsunsafepoint.dll.a and sunsafepoint.dll.lib, libsunsafepoint.a) and,
 #    from the Linux sunsafepoint.fmu, the FMU for linux64 and win64 (target/windows/sunsafepoint.fmu).
-# 2. The cross test program (tests/cross/check.c with tests/cross/hosted.c: the memo checks
+# 2. The cross test program (c_tests/cross/check.c with c_tests/cross/hosted.c: the memo checks
 #    1-7 and 50,000 hashed cases) is linked with x86_64-w64-mingw32-gcc twice, against the
 #    static library and through the DLL's import library, run by wine64, and its output (CR
 #    LF line ends stripped) compared line for line with the same program on the host, against
 #    the host's `cargo build --release` library: every bit must be the same.
-# 3. The DLL must export exactly the functions the header declares (as tests/abi/exports.cmake
+# 3. The DLL must export exactly the functions the header declares (as c_tests/abi/exports.cmake
 #    checks for the Linux shared library) and import nothing but KERNEL32.dll and msvcrt.dll;
 #    the import library sunsafepoint.dll.lib must give a program the same imports as libsunsafepoint.dll.a.
-# 4. tests/windows/fmu_master.c, built for Windows (LoadLibrary) and for Linux (dlopen), steps
+# 4. c_tests/windows/fmu_master.c, built for Windows (LoadLibrary) and for Linux (dlopen), steps
 #    the FMU's win64 and linux64 binaries through the memo's checks: the same bits. The win64
 #    binary must export fmi2* functions only and import nothing but KERNEL32.dll and msvcrt.dll;
 #    where a Python has fmpy (.venv first), fmpy.validation must pass the FMU for both platforms.
@@ -61,7 +61,7 @@ cargo build --release --locked --quiet -p sunsafepoint-capi
 build_done=$SECONDS
 
 cflags=(-std=c99 -O2 -Wall -Wextra -Werror -ffp-contract=off -Iinclude)
-src=(tests/cross/check.c tests/cross/hosted.c)
+src=(c_tests/cross/check.c c_tests/cross/hosted.c)
 rm -rf "$out"
 mkdir -p "$out/host" "$out/static" "$out/dll" "$out/lib" "$out/fmu"
 gcc "${cflags[@]}" "${src[@]}" target/release/libsunsafepoint.a -o "$out/host/cross_check"
@@ -175,7 +175,7 @@ guid = re.search(r"\bguid=\"([^\"]+)\"", fmu.read("modelDescription.xml").decode
 open(sys.argv[2] + "/guid.txt", "w").write(guid)
 EOF
     guid=$(cat "$out/fmu/guid.txt")
-    master_flags=(-std=c99 -O2 -Wall -Wextra -Wpedantic -Werror -isystem "$headers" tests/windows/fmu_master.c)
+    master_flags=(-std=c99 -O2 -Wall -Wextra -Wpedantic -Werror -isystem "$headers" c_tests/windows/fmu_master.c)
     gcc "${master_flags[@]}" -ldl -o "$out/fmu/fmu_master"
     x86_64-w64-mingw32-gcc "${master_flags[@]}" -static-libgcc -o "$out/fmu/fmu_master.exe"
     "$out/fmu/fmu_master" "$out/fmu/sunsafepoint.so" "$guid" > "$out/fmu/linux64.txt" 2> "$out/fmu/linux64.log" || true

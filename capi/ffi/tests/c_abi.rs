@@ -1,5 +1,5 @@
-//! `cargo test` exercises the C ABI from C: the memo checks and the bad-input check in
-//! `c_tests/` are compiled with the system C compiler (found by the `cc` crate) against
+//! `cargo test` exercises the C ABI from C: the memo and input-policy checks in
+//! `c_tests/memo/` and the status-name check `c_tests/abi/status_name.c` are compiled with the system C compiler (found by the `cc` crate) against
 //! `include/sunsafepoint.h` and the static library, and run through both update entry points.
 
 use std::path::{Path, PathBuf};
@@ -34,10 +34,11 @@ fn memo_checks_pass_when_called_from_c() {
         .target(env!("TARGET_TRIPLE"))
         .get_compiler();
 
-    let mut checks: Vec<PathBuf> = std::fs::read_dir(root.join("c_tests"))
+    let mut checks: Vec<PathBuf> = std::fs::read_dir(root.join("c_tests/memo"))
         .unwrap()
         .map(|entry| entry.unwrap().path())
         .filter(|path| path.extension().is_some_and(|ext| ext == "c"))
+        .chain([root.join("c_tests/abi/status_name.c")])
         .collect();
     checks.sort();
     assert_eq!(

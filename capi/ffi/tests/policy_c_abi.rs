@@ -401,7 +401,7 @@ fn c_abi_policy_on_arbitrary_bit_patterns() {
 fn c_abi_policy_on_edge_values() {
     let tally = check("c_abi_policy_on_edge_values", CASES, case(edgy()), run_sequence);
     // An overflowing result needs two near-maximal values of opposite sign in one component,
-    // too rare here to require; c_tests/check8_bad_input.c forces it, and every status 7
+    // too rare here to require; c_tests/memo/check8_bad_input.c forces it, and every status 7
     // drawn here is still checked against the core above.
     for status in [
         "reset OK",

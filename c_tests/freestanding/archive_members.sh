@@ -24,7 +24,7 @@ fi
 echo "$members" | grep -Eq '^sunsafepoint[-.]' || { echo "FAIL: no sunsafepoint object in $archive" >&2; exit 1; }
 
 defined=$("$nm" --defined-only "$archive" 2>/dev/null | awk '$2 == "T" && $3 ~ /^SunSafePoint_/ { print $3 }' | sort -u)
-# Declarations start a line: "<type words> [*]SunSafePoint_name(", as tests/abi/exports.cmake reads them.
+# Declarations start a line: "<type words> [*]SunSafePoint_name(", as c_tests/abi/exports.cmake reads them.
 declared=$(grep -Eo '^([A-Za-z_][A-Za-z0-9_]* )+\*?SunSafePoint_[A-Za-z0-9_]*\(' "$header" |
     grep -Eo 'SunSafePoint_[A-Za-z0-9_]*' | sort -u)
 [ -n "$declared" ] || { echo "FAIL: no SunSafePoint_* declarations in $header" >&2; exit 1; }

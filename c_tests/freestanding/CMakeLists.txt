@@ -27,7 +27,7 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_
   target_link_libraries(freestanding_bare_program PRIVATE sunsafepoint::static gcc)
   add_test(NAME freestanding.bare_program COMMAND freestanding_bare_program)
   add_test(NAME freestanding.library_size
-    COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/library_size.py" "${_map}" "${SUNSAFEPOINT_STATIC_LIB}")
+    COMMAND Python3::Interpreter "${PROJECT_SOURCE_DIR}/tests/freestanding/library_size.py" "${_map}" "${SUNSAFEPOINT_STATIC_LIB}")
 endif()
 
 add_test(NAME freestanding.archive_members
@@ -37,5 +37,5 @@ add_test(NAME freestanding.shared_needed
   COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/shared_needed.sh" "${CMAKE_READELF}" "${SUNSAFEPOINT_SHARED_LIB}")
 add_test(NAME freestanding.static_link
   COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/static_link.sh" "${CMAKE_C_COMPILER}"
-          "${PROJECT_SOURCE_DIR}/c_tests/check1_nominal.c" "${SUNSAFEPOINT_STATIC_LIB}"
+          "${PROJECT_SOURCE_DIR}/c_tests/memo/check1_nominal.c" "${SUNSAFEPOINT_STATIC_LIB}"
           "${SUNSAFEPOINT_INCLUDE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/static_link")

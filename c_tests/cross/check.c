@@ -1,6 +1,6 @@
 /* The cross test: one C program, built for the x86-64 host and for each target of run.sh.
  *
- * 1. The memo checks 1-7 (c_tests/check*.c) through both update entry points, with the
+ * 1. The memo checks 1-7 (c_tests/memo/check*.c) through both update entry points, with the
  *    memo's 1e-12 absolute tolerance per component, without libm: the expected values are
  *    the memo's closed forms (tan(pi/8) = sqrt(2) - 1, by Newton's iteration here).
  * 2. A deterministic set of CASES cases, drawn with an integer PRNG (xorshift64): random

@@ -1,7 +1,7 @@
 /* Basilisk's payload headers (bsk-sdk 2.12.1) and sunsafepoint.h in one C99 translation
  * unit, in the order BASILISK_FIRST picks (1: Basilisk's first, 0: ours first), and
  * Basilisk-typed payloads passed straight to both update functions: the memo's nominal
- * check (section 4.1, c_tests/memo_check.h) against its closed form and the memo's equations. Exits non-zero on any mismatch.
+ * check (section 4.1, c_tests/memo/memo_check.h) against its closed form and the memo's equations. Exits non-zero on any mismatch.
  * Verifies: SSP-ABI-10 */
 #if BASILISK_FIRST
 #include "architecture/msgPayloadDefC/AttGuidMsgPayload.h"
