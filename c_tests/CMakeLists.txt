@@ -7,6 +7,7 @@
 #   consumers/     a downstream CMake project (built by tests/install)
 #   cross/         the cross test program and its start code (tests/cross/run.sh)
 #   windows/       an FMI master for the FMUs' Windows and Linux binaries (tests/windows/run.sh)
+#   common/        what the programs share: the input messages of an update, and its entry point
 
 # The C side under AddressSanitizer and UndefinedBehaviorSanitizer (gcc or clang), in a
 # build directory of its own: every finding aborts the test.

@@ -21,6 +21,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../common/update_inputs.h"
 #include "sunsafepoint_lct.h"
 
 #define TOLERANCE 1e-12 /* memo Table 2, absolute per component */
@@ -70,17 +71,11 @@ static void initialize_conditions(Model *model) {
 
 /* mdlOutputs, as the block's OutputFcnSpec calls it: y2 = f(work1, u1, u2, y1). */
 static void output(Model *model, Wiring wiring, const double sun[3], const double rate[3]) {
-    NavAttMsgPayload u1, u2_nav;
-    IMUSensorBodyMsgPayload u2_imu;
-    memset(&u1, 0, sizeof u1);
-    memset(&u2_nav, 0, sizeof u2_nav);
-    memset(&u2_imu, 0, sizeof u2_imu);
-    memcpy(u1.vehSunPntBdy, sun, sizeof u1.vehSunPntBdy);
-    memcpy(u2_nav.omega_BN_B, rate, sizeof u2_nav.omega_BN_B);
-    memcpy(u2_imu.AngVelBody, rate, sizeof u2_imu.AngVelBody);
+    UpdateInputs u; /* u1 = u.sun, u2 = u.nav or u.imu */
+    update_inputs_fill(&u, sun, rate);
     model->block_io.y2 = wiring == WIRING_NAV
-                             ? sunsafepoint_lct_updateNav(&model->dwork.work1, &u1, &u2_nav, &model->block_io.y1)
-                             : sunsafepoint_lct_update(&model->dwork.work1, &u1, &u2_imu, &model->block_io.y1);
+                             ? sunsafepoint_lct_updateNav(&model->dwork.work1, &u.sun, &u.nav, &model->block_io.y1)
+                             : sunsafepoint_lct_update(&model->dwork.work1, &u.sun, &u.imu, &model->block_io.y1);
 }
 
 static int near3(const double got[3], double x, double y, double z) {

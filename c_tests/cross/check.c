@@ -21,6 +21,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "../common/update_inputs.h"
 #include "platform.h"
 #include "sunsafepoint.h"
 
@@ -196,31 +197,22 @@ static void memo_checks(void) {
             for (wiring = 0; wiring < 2; wiring++) {
                 const struct memo_case *m = &cases[i];
                 SunSafePointConfig config;
-                NavAttMsgPayload sun, nav;
-                IMUSensorBodyMsgPayload imu;
                 AttGuidMsgPayload got;
                 double omega_BR[3];
                 int32_t reset, status;
                 int k, ok;
                 memset(&config, 0, sizeof config);
-                memset(&sun, 0, sizeof sun);
-                memset(&nav, 0, sizeof nav);
-                memset(&imu, 0, sizeof imu);
                 memset(&got, 0, sizeof got);
                 for (k = 0; k < 3; k++) {
                     config.sHatBdyCmd[k] = m->sHatBdyCmd[k];
                     config.omega_RN_B[k] = m->omega_RN_B[k];
-                    sun.vehSunPntBdy[k] = m->s[k];
-                    imu.AngVelBody[k] = omega_BN_B[k];
-                    nav.omega_BN_B[k] = omega_BN_B[k];
                     omega_BR[k] = omega_BN_B[k] - m->omega_RN[k]; /* eqs. (5), (7) */
                 }
                 config.minUnitMag = 0.1;
                 config.smallAngle = 0.01 * 3.14159265358979323846 / 180.0;
                 config.sunAxisSpinRate = m->sunAxisSpinRate;
                 reset = SunSafePoint_reset(&config, 0);
-                status = wiring == 0 ? SunSafePoint_update(&config, 0, &sun, &imu, &got)
-                                     : SunSafePoint_updateNav(&config, 0, &sun, &nav, &got);
+                status = update_from(&config, wiring, m->s, omega_BN_B, &got);
                 ok = reset == SUNSAFEPOINT_STATUS_OK && status == SUNSAFEPOINT_STATUS_OK &&
                      memo_vector(got.sigma_BR, m->sigma) && memo_vector(got.omega_BR_B, omega_BR) &&
                      memo_vector(got.omega_RN_B, m->omega_RN) && memo_vector(got.domega_RN_B, zero);
@@ -637,13 +629,8 @@ static uint64_t run_case(long index) {
             memset(misaligned_out.bytes, 0xA5, sizeof misaligned_out.bytes);
             out_arg = (AttGuidMsgPayload *)(void *)(misaligned_out.bytes + 1);
         }
-        if (nav) {
-            status = SunSafePoint_updateNav(bad_arg == 1 ? NULL : &config, 0, bad_arg == 2 ? NULL : &sun,
-                                            bad_arg == 3 ? NULL : &rate_nav, out_arg);
-        } else {
-            status = SunSafePoint_update(bad_arg == 1 ? NULL : &config, 0, bad_arg == 2 ? NULL : &sun,
-                                         bad_arg == 3 ? NULL : &rate_imu, out_arg);
-        }
+        status = update_call(bad_arg == 1 ? NULL : &config, (int)nav, bad_arg == 2 ? NULL : &sun,
+                             bad_arg == 3 ? NULL : &rate_nav, bad_arg == 3 ? NULL : &rate_imu, out_arg);
         trace_status("update", status);
         if (status >= 0 && status < STATUSES) update_counts[status]++;
         if (bad_arg == 5) {

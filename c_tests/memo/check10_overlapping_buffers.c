@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../common/update_inputs.h"
 #include "sunsafepoint.h"
 
 static int through_nav = 0;
@@ -28,9 +29,10 @@ static union {
     unsigned char bytes[512];
 } buffer, expected;
 
+/* The rate message at `rate` read as the one the chosen entry point takes. */
 static int32_t call(SunSafePointConfig *config, const NavAttMsgPayload *sun, const void *rate, AttGuidMsgPayload *out) {
-    return through_nav ? SunSafePoint_updateNav(config, 0, sun, (const NavAttMsgPayload *)rate, out)
-                       : SunSafePoint_update(config, 0, sun, (const IMUSensorBodyMsgPayload *)rate, out);
+    return update_call(config, through_nav, sun, (const NavAttMsgPayload *)rate, (const IMUSensorBodyMsgPayload *)rate,
+                       out);
 }
 
 static size_t rate_offset(void) {

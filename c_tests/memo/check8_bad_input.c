@@ -15,6 +15,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../common/update_inputs.h"
 #include "sunsafepoint.h"
 
 static int failures = 0;
@@ -41,18 +42,10 @@ static void good_config(SunSafePointConfig *config) {
 /* One update through the chosen entry point; NULL message pointers pass through. */
 static int32_t update(SunSafePointConfig *config, const double *sun, const double *rate, AttGuidMsgPayload *out,
                       int null_sun, int null_rate) {
-    NavAttMsgPayload sun_msg, nav_msg;
-    IMUSensorBodyMsgPayload imu_msg;
-    memset(&sun_msg, 0, sizeof sun_msg);
-    memset(&nav_msg, 0, sizeof nav_msg);
-    memset(&imu_msg, 0, sizeof imu_msg);
-    memcpy(sun_msg.vehSunPntBdy, sun, sizeof sun_msg.vehSunPntBdy);
-    memcpy(nav_msg.omega_BN_B, rate, sizeof nav_msg.omega_BN_B);
-    memcpy(imu_msg.AngVelBody, rate, sizeof imu_msg.AngVelBody);
-    if (through_nav) {
-        return SunSafePoint_updateNav(config, 0, null_sun ? NULL : &sun_msg, null_rate ? NULL : &nav_msg, out);
-    }
-    return SunSafePoint_update(config, 0, null_sun ? NULL : &sun_msg, null_rate ? NULL : &imu_msg, out);
+    UpdateInputs in;
+    update_inputs_fill(&in, sun, rate);
+    return update_call(config, through_nav, null_sun ? NULL : &in.sun, null_rate ? NULL : &in.nav,
+                       null_rate ? NULL : &in.imu, out);
 }
 
 /* An update that must be refused with `want` and leave the config and output untouched. */
@@ -157,15 +150,11 @@ int main(int argc, char **argv) {
     {
         static double storage[64]; /* aligned to double: storage + 1 byte is misaligned */
         unsigned char *odd = (unsigned char *)storage + 1;
-        NavAttMsgPayload sun_msg, nav_msg;
-        IMUSensorBodyMsgPayload imu_msg;
+        UpdateInputs in;
         SunSafePointConfig before;
         int arg;
         memset(storage, 0x5A, sizeof storage);
-        memset(&sun_msg, 0, sizeof sun_msg);
-        memset(&nav_msg, 0, sizeof nav_msg);
-        memset(&imu_msg, 0, sizeof imu_msg);
-        sun_msg.vehSunPntBdy[0] = 1.0;
+        update_inputs_fill(&in, one_x, rest);
         EXPECT(SunSafePoint_reset((SunSafePointConfig *)(void *)odd, 0) == SUNSAFEPOINT_STATUS_MISALIGNED_POINTER,
                "reset(misaligned)");
         good_config(&config);
@@ -175,12 +164,11 @@ int main(int argc, char **argv) {
         out_before = out;
         for (arg = 0; arg < 4; arg++) {
             SunSafePointConfig *c = arg == 0 ? (SunSafePointConfig *)(void *)odd : &config;
-            const NavAttMsgPayload *s = arg == 1 ? (const NavAttMsgPayload *)(void *)odd : &sun_msg;
+            const NavAttMsgPayload *s = arg == 1 ? (const NavAttMsgPayload *)(void *)odd : &in.sun;
+            const NavAttMsgPayload *n = arg == 2 ? (const NavAttMsgPayload *)(void *)odd : &in.nav;
+            const IMUSensorBodyMsgPayload *m = arg == 2 ? (const IMUSensorBodyMsgPayload *)(void *)odd : &in.imu;
             AttGuidMsgPayload *o = arg == 3 ? (AttGuidMsgPayload *)(void *)odd : &out;
-            int32_t got = through_nav
-                              ? SunSafePoint_updateNav(c, 0, s, arg == 2 ? (const NavAttMsgPayload *)(void *)odd : &nav_msg, o)
-                              : SunSafePoint_update(c, 0, s,
-                                                    arg == 2 ? (const IMUSensorBodyMsgPayload *)(void *)odd : &imu_msg, o);
+            int32_t got = update_call(c, through_nav, s, n, m, o);
             EXPECT(got == SUNSAFEPOINT_STATUS_MISALIGNED_POINTER, "misaligned argument %d: status %d", arg, (int)got);
         }
         EXPECT(memcmp(&before, &config, sizeof before) == 0, "a misaligned argument changed the config");

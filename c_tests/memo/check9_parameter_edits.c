@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../common/update_inputs.h"
 #include "sunsafepoint.h"
 
 static int failures = 0;
@@ -26,19 +27,6 @@ static int through_nav = 0;
             failures++;                                  \
         }                                                \
     } while (0)
-
-static int32_t update(SunSafePointConfig *config, const double s[3], const double rate[3], AttGuidMsgPayload *out) {
-    NavAttMsgPayload sun, nav;
-    IMUSensorBodyMsgPayload imu;
-    memset(&sun, 0, sizeof sun);
-    memset(&nav, 0, sizeof nav);
-    memset(&imu, 0, sizeof imu);
-    memcpy(sun.vehSunPntBdy, s, sizeof sun.vehSunPntBdy);
-    memcpy(imu.AngVelBody, rate, sizeof imu.AngVelBody);
-    memcpy(nav.omega_BN_B, rate, sizeof nav.omega_BN_B);
-    return through_nav ? SunSafePoint_updateNav(config, 0, &sun, &nav, out)
-                       : SunSafePoint_update(config, 0, &sun, &imu, out);
-}
 
 int main(int argc, char **argv) {
     static const double sun_x[3] = {1.0, 0.0, 0.0}, short_sun[3] = {0.5, 0.0, 0.0}, near_axis[3] = {0.01, 0.0, 1.0};
@@ -57,54 +45,54 @@ int main(int argc, char **argv) {
     memset(&config, 0, sizeof config);
     config.sHatBdyCmd[2] = 1.0;
     EXPECT(SunSafePoint_reset(&config, 0) == SUNSAFEPOINT_STATUS_OK, "reset");
-    EXPECT(update(&config, short_sun, rate, &out) == SUNSAFEPOINT_STATUS_OK, "update");
+    EXPECT(update_from(&config, through_nav, short_sun, rate, &out) == SUNSAFEPOINT_STATUS_OK, "update");
     EXPECT(fabs(out.sigma_BR[1] + t) < 1e-15, "sun used: sigma_BR[1] = %g", out.sigma_BR[1]);
 
     /* minUnitMag edited, no reset: the 0.5-long heading is now no sun; omega_RN_B edited:
      * the search rate is the new one. */
     config.minUnitMag = 0.75;
     config.omega_RN_B[2] = 0.1;
-    EXPECT(update(&config, short_sun, rate, &out) == SUNSAFEPOINT_STATUS_OK, "update after minUnitMag edit");
+    EXPECT(update_from(&config, through_nav, short_sun, rate, &out) == SUNSAFEPOINT_STATUS_OK, "update after minUnitMag edit");
     EXPECT(out.sigma_BR[0] == 0.0 && out.sigma_BR[1] == 0.0 && out.sigma_BR[2] == 0.0, "no-sun guidance");
     EXPECT(out.omega_RN_B[2] == 0.1, "edited search rate used: %g", out.omega_RN_B[2]);
 
     /* smallAngle edited: a heading 0.01 rad off the axis counts as aligned. */
     config.smallAngle = 0.02;
-    EXPECT(update(&config, near_axis, rate, &out) == SUNSAFEPOINT_STATUS_OK, "update after smallAngle edit");
+    EXPECT(update_from(&config, through_nav, near_axis, rate, &out) == SUNSAFEPOINT_STATUS_OK, "update after smallAngle edit");
     EXPECT(out.sigma_BR[0] == 0.0 && out.sigma_BR[1] == 0.0 && out.sigma_BR[2] == 0.0, "aligned: no correction");
 
     /* sunAxisSpinRate edited: omega_RN_B = s_hat * rate. */
     config.sunAxisSpinRate = 0.2;
-    EXPECT(update(&config, sun_x, rate, &out) == SUNSAFEPOINT_STATUS_OK, "update after sunAxisSpinRate edit");
+    EXPECT(update_from(&config, through_nav, sun_x, rate, &out) == SUNSAFEPOINT_STATUS_OK, "update after sunAxisSpinRate edit");
     EXPECT(out.omega_RN_B[0] == 0.2, "spin about the sun: %g", out.omega_RN_B[0]);
 
     /* Invalid edits are refused with nothing written, and valid values work again at once. */
     before = out;
     config.minUnitMag = -1.0;
-    status = update(&config, sun_x, rate, &out);
+    status = update_from(&config, through_nav, sun_x, rate, &out);
     EXPECT(status == SUNSAFEPOINT_STATUS_INVALID_PARAMETER, "negative minUnitMag: %d", (int)status);
     config.minUnitMag = 0.75;
     config.smallAngle = NAN;
-    status = update(&config, sun_x, rate, &out);
+    status = update_from(&config, through_nav, sun_x, rate, &out);
     EXPECT(status == SUNSAFEPOINT_STATUS_INVALID_PARAMETER, "NaN smallAngle: %d", (int)status);
     config.smallAngle = 0.02;
     config.sunAxisSpinRate = INFINITY;
-    status = update(&config, sun_x, rate, &out);
+    status = update_from(&config, through_nav, sun_x, rate, &out);
     EXPECT(status == SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT, "infinite sunAxisSpinRate: %d", (int)status);
     EXPECT(memcmp(&out, &before, sizeof out) == 0, "refusals wrote nothing");
     config.sunAxisSpinRate = 0.0;
-    EXPECT(update(&config, sun_x, rate, &out) == SUNSAFEPOINT_STATUS_OK, "valid again without a reset");
+    EXPECT(update_from(&config, through_nav, sun_x, rate, &out) == SUNSAFEPOINT_STATUS_OK, "valid again without a reset");
 
     /* sHatBdyCmd takes effect only at a reset: a non-unit axis written in place is refused,
      * and a reset normalises and applies it. */
     config.sHatBdyCmd[2] = 2.0;
-    status = update(&config, sun_x, rate, &out);
+    status = update_from(&config, through_nav, sun_x, rate, &out);
     EXPECT(status == SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS, "axis edited without reset: %d", (int)status);
     config.sHatBdyCmd[0] = 2.0;
     config.sHatBdyCmd[2] = 0.0;
     EXPECT(SunSafePoint_reset(&config, 0) == SUNSAFEPOINT_STATUS_OK, "reset with the new axis");
     EXPECT(config.sHatBdyCmd[0] == 1.0, "reset normalised the axis");
-    EXPECT(update(&config, sun_x, rate, &out) == SUNSAFEPOINT_STATUS_OK, "update along the new axis");
+    EXPECT(update_from(&config, through_nav, sun_x, rate, &out) == SUNSAFEPOINT_STATUS_OK, "update along the new axis");
     EXPECT(out.sigma_BR[0] == 0.0 && out.sigma_BR[1] == 0.0 && out.sigma_BR[2] == 0.0, "sun on the new axis");
 
     printf("%s: %s\n", argv[1], failures == 0 ? "PASSED" : "FAILED");

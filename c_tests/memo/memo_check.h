@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../common/update_inputs.h"
 #include "sunsafepoint.h"
 
 #define TOLERANCE 1e-12 /* memo Table 2, absolute per component */
@@ -100,32 +101,21 @@ static int expect_vector(const char *name, const double got[3], const double wan
  * the guidance message with `want` (and with the memo's equations). Returns the failures. */
 static int run_check(const char *wiring, SunSafePointConfig *config, const double s[3], const double omega_BN_B[3],
                      const AttGuidMsgPayload *want) {
-    NavAttMsgPayload sun, nav;
-    IMUSensorBodyMsgPayload imu;
     AttGuidMsgPayload got, memo = memo_expected(config, s, omega_BN_B);
     int32_t status;
     int failures = 0;
-    memset(&sun, 0, sizeof sun);
-    memset(&nav, 0, sizeof nav);
-    memset(&imu, 0, sizeof imu);
     memset(&got, 0, sizeof got);
-    memcpy(sun.vehSunPntBdy, s, sizeof sun.vehSunPntBdy);
-    memcpy(imu.AngVelBody, omega_BN_B, sizeof imu.AngVelBody);
-    memcpy(nav.omega_BN_B, omega_BN_B, sizeof nav.omega_BN_B);
 
+    if (strcmp(wiring, "imu") != 0 && strcmp(wiring, "nav") != 0) {
+        fprintf(stderr, "usage: <check> imu|nav\n");
+        return 1;
+    }
     status = SunSafePoint_reset(config, 0);
     if (status != SUNSAFEPOINT_STATUS_OK) {
         fprintf(stderr, "FAIL reset returned %d\n", (int)status);
         return 1;
     }
-    if (strcmp(wiring, "imu") == 0) {
-        status = SunSafePoint_update(config, 0, &sun, &imu, &got);
-    } else if (strcmp(wiring, "nav") == 0) {
-        status = SunSafePoint_updateNav(config, 0, &sun, &nav, &got);
-    } else {
-        fprintf(stderr, "usage: <check> imu|nav\n");
-        return 1;
-    }
+    status = update_from(config, strcmp(wiring, "nav") == 0, s, omega_BN_B, &got);
     if (status != SUNSAFEPOINT_STATUS_OK) {
         fprintf(stderr, "FAIL update returned %d\n", (int)status);
         return 1;
