@@ -9,6 +9,10 @@
 
 #include <math.h>
 
+#ifndef M_PI /* strict ISO C (-std=c99, as the C tests are built) does not define it */
+#define M_PI 3.14159265358979323846
+#endif
+
 typedef struct {
     double sHatBdyCmd[3], minUnitMag, smallAngle, omega_RN_B[3], sunAxisSpinRate, eHat180_B[3];
     double sunAngleErr, sunMnvrVec[3]; /* telemetry, written by memo_update */

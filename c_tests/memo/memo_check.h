@@ -1,5 +1,6 @@
 /* Shared by the memo checks: the memo's nominal inputs (section 5), its equations evaluated
- * independently of the library, and the Table 2 tolerance comparison.
+ * independently of the library (benches/c/memo_transcription.h, and eqs. 8-9 here), and the
+ * Table 2 tolerance comparison.
  * Each check program takes one argument, "imu" or "nav", choosing the update entry point. */
 #ifndef MEMO_CHECK_H
 #define MEMO_CHECK_H
@@ -8,6 +9,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../../benches/c/memo_transcription.h"
 #include "../common/update_inputs.h"
 #include "sunsafepoint.h"
 
@@ -28,8 +30,7 @@ static void nominal_config(SunSafePointConfig *config) {
     config->minUnitMag = 0.1;
 }
 
-static double dot3(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-static double norm3(const double a[3]) { return sqrt(dot3(a, a)); }
+static double norm3(const double a[3]) { return sqrt(memo_dot(a, a)); }
 static void cross3(const double a[3], const double b[3], double out[3]) {
     out[0] = a[1] * b[2] - a[2] * b[1];
     out[1] = a[2] * b[0] - a[0] * b[2];
@@ -57,33 +58,26 @@ static void memo_ehat180(const double sc[3], double out[3]) {
     for (i = 0; i < 3; i++) out[i] /= n;
 }
 
-/* Memo section 1.2 for a config as set (before reset): the expected guidance message. */
+/* Memo section 1.2 for a config as set (before reset): the expected guidance message, from
+ * the plain C transcription of eqs. (1)-(7) that the benchmarks use, given the commanded
+ * axis normalised and eHat180_B of eqs. (8)-(9) as a reset leaves them. */
 static AttGuidMsgPayload memo_expected(const SunSafePointConfig *config, const double s[3], const double omega_BN_B[3]) {
     AttGuidMsgPayload out;
-    double sc[3], ehat[3];
-    double scn = norm3(config->sHatBdyCmd), sn = norm3(s);
+    MemoConfig memo;
+    double scn = norm3(config->sHatBdyCmd);
     int i;
     memset(&out, 0, sizeof out);
-    for (i = 0; i < 3; i++) sc[i] = config->sHatBdyCmd[i] / scn;
-    if (sn > config->minUnitMag) {
-        double phi = acos(fmin(1.0, fmax(-1.0, dot3(s, sc) / sn))); /* eq. (2) */
-        if (phi >= config->smallAngle) {
-            if (MEMO_PI - phi < config->smallAngle) {
-                memo_ehat180(sc, ehat); /* section 1.2.3 */
-            } else {
-                double en;
-                cross3(s, sc, ehat); /* eq. (1) */
-                en = norm3(ehat);
-                for (i = 0; i < 3; i++) ehat[i] /= en;
-            }
-            for (i = 0; i < 3; i++) out.sigma_BR[i] = tan(phi / 4.0) * ehat[i]; /* eq. (3) */
-        }
-        for (i = 0; i < 3; i++) out.omega_RN_B[i] = s[i] / sn * config->sunAxisSpinRate; /* eq. (4) */
-    } else {
-        for (i = 0; i < 3; i++) out.omega_RN_B[i] = config->omega_RN_B[i]; /* section 1.2.2 */
+    memset(&memo, 0, sizeof memo);
+    for (i = 0; i < 3; i++) {
+        memo.sHatBdyCmd[i] = config->sHatBdyCmd[i] / scn;
+        memo.omega_RN_B[i] = config->omega_RN_B[i];
     }
-    for (i = 0; i < 3; i++) out.omega_BR_B[i] = omega_BN_B[i] - out.omega_RN_B[i]; /* eqs. (5), (7) */
-    return out; /* domega_RN_B = 0, eq. (6) */
+    memo.minUnitMag = config->minUnitMag;
+    memo.smallAngle = config->smallAngle;
+    memo.sunAxisSpinRate = config->sunAxisSpinRate;
+    memo_ehat180(memo.sHatBdyCmd, memo.eHat180_B);
+    memo_update(&memo, s, omega_BN_B, out.sigma_BR, out.omega_BR_B, out.omega_RN_B, out.domega_RN_B);
+    return out;
 }
 
 static int expect_vector(const char *name, const double got[3], const double want[3]) {
