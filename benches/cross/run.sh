@@ -42,7 +42,8 @@ cflags=(-std=c99 -O2 -Wall -Wextra -Werror -ffp-contract=off -Iinclude -Ibenches
     -ffunction-sections -fdata-sections)
 bare=(-fno-unwind-tables -fno-asynchronous-unwind-tables -Wl,--gc-sections -Wl,--no-warn-execstack
     -Wl,--build-id=none)
-cortex_m=(-mthumb -mfloat-abi=hard c_tests/cross/cortex_m.c -T examples/bare-metal/link.ld "${bare[@]}")
+cortex_m=(-mthumb -mfloat-abi=hard c_tests/cross/cortex_m.c examples/bare-metal/startup.c -T examples/bare-metal/link.ld
+    "${bare[@]}")
 m4f=(-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 "${cortex_m[@]}")
 m7=(-mcpu=cortex-m7 -mfpu=fpv5-d16 "${cortex_m[@]}")
 leon3=(-m32 -mcpu=leon3 -fno-pie -no-pie -static -T c_tests/cross/leon3.ld c_tests/cross/leon3.c "${bare[@]}")

@@ -1,7 +1,9 @@
-/* Start-up code of the bare-metal example for a Cortex-M4F (QEMU's mps2-an386): the vector
- * table, a reset handler that enables the FPU before any floating point, initialises .data
- * and .bss and calls main, a SysTick handler that counts ticks, and ARM semihosting for the
- * console and the exit. A flight image has its own equivalents (a BSP, an RTOS). */
+/* Start-up code of the bare-metal example for a Cortex-M4F (QEMU's mps2-an386; the cross
+ * test runs it on the Cortex-M7 of mps2-an500 too): the vector table, a reset handler that
+ * enables the FPU before any floating point, initialises .data and .bss and calls main, a
+ * SysTick handler that counts ticks, and ARM semihosting for the console and the exit (QEMU
+ * exits with status 0 if main returned 0, 1 otherwise). A flight image has its own
+ * equivalents (a BSP, an RTOS). */
 #include <stdint.h>
 
 #include "platform.h"
@@ -59,8 +61,9 @@ void __attribute__((naked, noreturn)) reset_handler(void) {
 
 void systick_handler(void) { systick_ticks++; }
 
+/* Any processor exception but SysTick, such as the trap of the library's panic handler. */
 void fault_handler(void) {
-    console_write("fault\n");
+    console_write("FAULT: processor exception\n");
     stop(0);
 }
 

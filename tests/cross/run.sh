@@ -138,7 +138,8 @@ link_failed() {
     grep -E "undefined reference|error" "$out/$1/link.txt" | head -5 | sed 's/^/    /'
 }
 
-cortex_m=(-mthumb -mfloat-abi=hard c_tests/cross/cortex_m.c -T examples/bare-metal/link.ld)
+# The Cortex-M start code and memory map are the bare-metal example's.
+cortex_m=(-mthumb -mfloat-abi=hard c_tests/cross/cortex_m.c examples/bare-metal/startup.c -T examples/bare-metal/link.ld)
 semihosting=(-nographic -monitor none -serial null -semihosting-config enable=on,target=native,chardev=console)
 
 t=$SECONDS
