@@ -1,9 +1,24 @@
 #!/usr/bin/env bash
 # cppcheck with its MISRA C:2012 addon over the header, the Simulink glue and the C test
-# programs. Fails on any finding not listed in misra-deviations.txt, and on any listed
-# deviation that no longer matches a finding (so the list stays exact).
+# programs. Fails on any finding not listed in misra-deviations.txt; a listed deviation that
+# matches no finding is noted, not failed.
 #
 # Usage: tests/static_analysis/cppcheck.sh
+#
+# No cppcheck release is asked for: the deviations are written to hold for the releases
+# Debian ships (bookworm's 2.10, trixie's 2.17), because
+# - each names a MISRA rule (misra-c2012-<rule>, the addon's id in every release) or a core
+#   check by its id, and a file or a folder glob, never a line number, so code that moves,
+#   or a release that reports a finding on another line, still matches;
+# - a release may report fewer findings than another (a check made more precise), so an
+#   unmatched deviation is only noted, for the list to be pruned where no release needs it;
+# - the information messages of later releases that are no findings about the code
+#   (checkersReport, the list of active checkers, since 2.13; normalCheckLevelMaxBranches,
+#   the branch limit of the normal check level, since 2.14) are suppressed on the command
+#   line; 2.10, which has no such ids, reports those as unmatched suppressions of no file,
+#   which are not noted.
+# A release that finds what 2.10 does not fails, as it should: fix the code or list the
+# deviation (with its reason in docs/verification.md).
 # (No --cppcheck-build-dir: files it skips as unchanged would leave their deviations
 # unmatched.)
 set -euo pipefail
@@ -32,32 +47,29 @@ bsk_payloads="$("$python" -c 'import bsk_sdk, os; print(os.path.dirname(bsk_sdk.
 [ -f "$bsk_payloads/NavAttMsgPayload.h" ] || { echo "no bsk-sdk payload headers at $bsk_payloads" >&2; exit 1; }
 
 # Every finding left after the deviations fails the check. Findings of the addon's
-# cross-file phase do not set cppcheck's exit code, so the findings printed are counted too.
+# cross-file phase do not set cppcheck's exit code, and an unmatched suppression sets it, so
+# the exit code tells only whether cppcheck ran, and the findings printed are counted.
 findings="$(mktemp)"
 trap 'rm -f "$findings"' EXIT
 analyse() {
     local status=0
-    cppcheck --quiet --error-exitcode=1 --std=c99 --platform=unix64 \
+    cppcheck --quiet --std=c99 --platform=unix64 \
         --enable=warning,style,performance,portability,information \
         --addon=misra --suppressions-list=tests/static_analysis/misra-deviations.txt \
-        --suppress=missingIncludeSystem -I include -I examples/simulink -I c_tests/memo -I c_tests/abi \
+        --suppress=missingIncludeSystem --suppress=checkersReport --suppress=normalCheckLevelMaxBranches \
+        -I include -I examples/simulink -I c_tests/memo -I c_tests/abi \
         --template='{file}:{line}:{column}: {severity}: {id}: {message}' "$@" 2> "$findings" || status=$?
-    if [ "$status" -ne 0 ] || [ -s "$findings" ]; then
-        cat "$findings" >&2
-        echo "cppcheck: findings not listed in tests/static_analysis/misra-deviations.txt," \
-             "or deviations listed there that match no finding (exit status $status)" >&2
+    # Unmatched deviations of the list (those of the command line name no file).
+    grep ': unmatchedSuppression: ' "$findings" | grep -v '^nofile:' | sed 's/^/note: /' || true
+    if [ "$status" -ne 0 ] || grep -qv ': unmatchedSuppression: ' "$findings"; then
+        grep -v ': unmatchedSuppression: ' "$findings" >&2 || true
+        echo "cppcheck: findings not listed in tests/static_analysis/misra-deviations.txt" \
+             "(exit status $status)" >&2
         exit 1
     fi
 }
 
-# The deviations list what cppcheck 2.10 (Debian 12's) reports; another release finds
-# other things, so the list would not match.
-version="$(cppcheck --version)"
-case "$version" in
-    "Cppcheck 2.10"*) echo "$version" ;;
-    *) echo "tests/static_analysis/cppcheck.sh: the deviations are for Cppcheck 2.10, not $version" >&2; exit 1 ;;
-esac
-# An unmatched deviation (information: unmatchedSuppression) fails the first run.
+cppcheck --version
 analyse "${sources[@]}"
 # layout.h's anonymous enum constant serves only as an array size, which the addon may read
 # as an unused tag (rule 2.4, listed for layout.h; see docs/verification.md).
