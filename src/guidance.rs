@@ -15,21 +15,20 @@
 //!   first scaled by an exact power of two, its largest component into [1, 2), so nothing
 //!   over- or underflows. σ, Φ and ê do not depend on |s|, and the availability test still
 //!   compares the true norm.
-//! - The axis ê of eq. (1) is computed as u × ŝc with u = s ∓ |s| ŝc, which equals s × ŝc
-//!   but has no cancellation near ±ŝc, where the plain cross product loses its accuracy
-//!   (as 1/sin Φ ulps); |s| ŝc is formed exactly by Dekker's two-product, in plain
-//!   multiplies and adds (no fused multiply-add instruction or library call): three exact
-//!   products, each factor split into two halves of at most 26 bits (`split_in_halves`),
-//!   so the products are exact and equal a fused multiply-add's bit for bit. The same is done on both
-//!   sides of 90°, so the axis costs the same instructions on either side. Within about
-//!   1e-14 rad of −ŝc, s × ŝc itself is formed from exact products.
+//! - s × ŝc, the numerator of eq. (1), is computed as u × ŝc with u = s ∓ |s| ŝc, which is
+//!   equal but has no cancellation near ±ŝc, where the plain cross product loses its
+//!   accuracy (as 1/sin Φ ulps); |s| ŝc is formed exactly (`two_product`: the processor's
+//!   fused multiply-add where it has one, else Dekker's product, with the same bits). Its
+//!   norm gives Φ, its direction ê. Within about 1e-14 rad of −ŝc, s × ŝc itself is formed
+//!   from exact products.
 //! - Φ and tan(Φ/4) come from half-angle identities of |s|, s·ŝc and |s × ŝc| (see
-//!   `attitude_error`), accurate over the whole of [0, π]; the one arctangent is a short
-//!   series after a table reduction (`atan_of_ratio`), not a library call.
+//!   `angles_to_commanded_axis`), accurate over the whole of [0, π]; the one arctangent is a
+//!   short series after a table reduction (`atan_of_ratio`), not a library call.
+//! - Square roots are the processor's instruction where it has one (`sqrt`, build.rs).
 //!
 //! The instruction counts per update are measured by `benches/run_instruction_counts.sh`
-//! (docs/instruction-counts.md); some of the shapes below exist for the code the compiler
-//! makes of them, and say so.
+//! and `benches/cross/run.sh` (docs/performance.md, docs/targets.md); some of the shapes
+//! below exist for the code the compiler makes of them, and say so.
 
 #![allow(non_snake_case)]
 
