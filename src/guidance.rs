@@ -651,7 +651,8 @@ const SPLIT_LOW_BITS: u32 = 27;
 #[inline(always)]
 fn split_in_halves(x: f64) -> (f64, f64) {
     let cleared = (1u64 << SPLIT_LOW_BITS) - 1;
-    let high = f64::from_bits((x.to_bits() + (1u64 << (SPLIT_LOW_BITS - 1))) & !cleared);
+    // Wrapping: only a NaN's bits can carry out of the sign bit, and x − high is NaN then.
+    let high = f64::from_bits(x.to_bits().wrapping_add(1u64 << (SPLIT_LOW_BITS - 1)) & !cleared);
     (high, x - high)
 }
 
@@ -872,6 +873,26 @@ mod tests {
                 update(&module, &Vector3::new(0.0, 0.0, -3.0), &Vector3::zeros()),
                 Err(UpdateError::CommandedAxis)
             );
+        }
+    }
+
+    /// A commanded axis edited since the reset to NaN components of any bit pattern (one
+    /// with every bit set included, whose bits overflow the split's rounding add) is refused
+    /// with `CommandedAxis`, in debug builds too.
+    /// Verifies: SSP-POL-2
+    #[test]
+    fn axis_edited_to_any_nan_is_refused() {
+        let good = module(Vector3::z(), 0.0);
+        for bits in [u64::MAX, 0xFFF8_0000_0000_0000, 0x7FF8_0000_0000_0001, 0x7FFF_FFFF_FFFF_FFFF] {
+            let nan = f64::from_bits(bits);
+            for component in 0..3 {
+                let mut parameters = good.parameters;
+                parameters.sHatBdyCmd[component] = nan;
+                let module = Module { parameters, eHat180_B: good.eHat180_B };
+                for sun in [Vector3::x(), Vector3::z(), -Vector3::z()] {
+                    assert_eq!(update(&module, &sun, &Vector3::zeros()), Err(UpdateError::CommandedAxis), "{bits:x}");
+                }
+            }
         }
     }
 
