@@ -16,10 +16,17 @@ fn main() {
     let features = env::var("CARGO_CFG_TARGET_FEATURE").unwrap_or_default();
     let has = |feature: &str| features.split(',').any(|f| f == feature);
     // Doubles in hardware: which finiteness test is cheaper (`all_finite`).
+    // Arm reports VFP features on soft-float targets too (armv7a-none-eabi); PowerPC's SPE
+    // cores have no classic FPU (target_abi "spe"). PowerPC and SPARC report no float
+    // features: their hard-float targets are assumed (a custom soft-float target gets the
+    // same bits through library calls).
+    let arm_fpu = has("vfp2") && !has("soft-float");
+    let spe = env::var("CARGO_CFG_TARGET_ABI").is_ok_and(|abi| abi == "spe");
     let hardware_double = match arch.as_str() {
-        "arm" => has("vfp2"),
+        "arm" => arm_fpu,
         "riscv32" | "riscv64" => has("d"),
-        "powerpc" | "powerpc64" | "sparc" | "sparc64" => !has("spe") && !has("soft-float"),
+        "powerpc" | "powerpc64" => !spe,
+        "sparc" | "sparc64" => true,
         "x86" | "x86_64" => has("sse2"),
         "aarch64" => has("neon"),
         _ => false,
@@ -33,14 +40,14 @@ fn main() {
     let (sqrt, fma) = match arch.as_str() {
         // Double-precision VFP (vsqrt.f64); a fused multiply-add from VFPv4 on, which every
         // M-profile FPU with doubles has (FPv5: Cortex-M7, M55, M85).
-        "arm" => (has("vfp2"), has("vfp4") || has("fp-armv8") || (has("mclass") && has("vfp2"))),
+        "arm" => (arm_fpu, arm_fpu && (has("vfp4") || has("fp-armv8") || has("mclass"))),
         // The D extension: fsqrt.d and fmadd.d.
         "riscv32" | "riscv64" => (has("d"), has("d")),
         // fmadd is in every PowerPC FPU (not in the SPE cores); fsqrt is optional (the
         // 750/RAD750 lacks it), so the square root stays the libm crate's.
-        "powerpc" | "powerpc64" => (false, !has("spe") && !has("soft-float")),
+        "powerpc" | "powerpc64" => (false, !spe),
         // SPARC V8 has fsqrtd, and no fused multiply-add.
-        "sparc" | "sparc64" => (!has("soft-float"), false),
+        "sparc" | "sparc64" => (true, false),
         // The libm crate already uses sqrtsd; vfmadd only where the build enables FMA.
         "x86" | "x86_64" => (false, has("fma")),
         _ => (false, false),
@@ -62,10 +69,15 @@ fn compiler_has_core_float_math() -> bool {
     if std::fs::write(&probe, source).is_err() {
         return false;
     }
+    // The compiler as Cargo runs it: through its wrappers and with the build's flags (which
+    // may forbid unstable features), for the host (a -Zbuild-std target has no core yet).
     let rustc = env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
-    Command::new(rustc)
-        .args(["--edition=2021", "--crate-type=lib", "--emit=metadata", "--out-dir", &out_dir, &probe])
-        .output()
-        .map(|output| output.status.success())
-        .unwrap_or(false)
+    let wrappers = ["RUSTC_WRAPPER", "RUSTC_WORKSPACE_WRAPPER"].map(|name| env::var(name).unwrap_or_default());
+    let mut program = wrappers.iter().filter(|w| !w.is_empty()).cloned().chain([rustc]);
+    let mut command = Command::new(program.next().expect("rustc is always there"));
+    command.args(program);
+    let flags = env::var("CARGO_ENCODED_RUSTFLAGS").unwrap_or_default();
+    command.args(flags.split('\x1f').filter(|flag| !flag.is_empty()));
+    command.args(["--edition=2021", "--crate-type=lib", "--emit=metadata", "--out-dir", &out_dir, &probe]);
+    command.output().map(|output| output.status.success()).unwrap_or(false)
 }

@@ -335,9 +335,9 @@ fn attitude_error(module: &Module, s: &Vector3<f64>, n: f64, n2: f64) -> Result<
         // §1.2.3, s ≈ ŝc: pointing is good enough, no correction.
         return Ok(AttitudeError { sigma_BR: Vector3::zeros(), phi, sunMnvrVec: None });
     }
-    let eHat = eigen_axis(module, s, n, &angles)?;
-    let sigma = eHat * angles.tan_quarter_phi(n); // eq. (3)
-                                                  // For d ≥ 0, Φ ≤ π/2 and |σ| ≤ tan(π/8): only the d < 0 side can round past 1.
+    let eHat = eigen_axis(module, &angles)?;
+    // Eq. (3). For d ≥ 0, Φ ≤ π/2 and |σ| ≤ tan(π/8): only the d < 0 side can round past 1.
+    let sigma = eHat * angles.tan_quarter_phi(n);
     let sigma_BR = if angles.d < 0.0 { onto_principal_set(sigma) } else { sigma };
     Ok(AttitudeError { sigma_BR, phi, sunMnvrVec: Some(eHat) })
 }
@@ -382,13 +382,20 @@ fn angles_to_commanded_axis(s: &Vector3<f64>, c: &Vector3<f64>, n: f64, n2: f64)
     let lambda = if d >= 0.0 { n } else { -n };
     let cross = cross_with_axis(s, c, lambda);
     let w2 = cross.norm_squared();
-    let w = if w2 < TINY_NORM * TINY_NORM { norm_of_small(&cross) } else { sqrt(w2) };
     // |s × ŝc|² + (s·ŝc)² = |s|² |ŝc|²: a check, from values at hand, that ŝc is still the
     // unit vector reset left (a NaN, from an axis edited to one, fails the comparison).
     let axis_is_unit = (w2 + d * d - n2).abs() <= UNIT_AXIS_IDENTITY_TOLERANCE * n2;
     if !axis_is_unit {
         return Err(UpdateError::CommandedAxis);
     }
+    // Within about 1e-14 rad of ±ŝc even u × ŝc is not accurate enough (nor exactly zero
+    // where s is exactly along ŝc): there s × ŝc from exact products.
+    let (cross, w) = if w2 < NEAR_COLLINEAR_SQUARED * n2 {
+        let exact = cross_from_exact_products(s, c);
+        (exact, norm_of_small(&exact))
+    } else {
+        (cross, sqrt(w2))
+    };
     // Eq. (2): β = 2 atan(w/Q) ∈ [0, π/2] is the angle from s to the nearer of ±ŝc.
     let q = n + d.abs();
     let beta = 2.0 * atan_of_ratio(w, q);
@@ -401,23 +408,20 @@ fn angles_to_commanded_axis(s: &Vector3<f64>, c: &Vector3<f64>, n: f64, n2: f64)
 const UNIT_AXIS_IDENTITY_TOLERANCE: f64 = 32.0 * f64::EPSILON;
 
 /// The eigen-axis ê of eq. (1) for s outside `smallAngle` of ŝc: the fixed axis of eqs.
-/// (8)-(9) within `smallAngle` of −ŝc or exactly opposite, zero where s × ŝc is zero on the
-/// ŝc side (s along ŝc to rounding: Φ = 0, no axis, so σ = 0), else s × ŝc normalised.
+/// (8)-(9) within `smallAngle` of −ŝc or exactly opposite, zero where s is exactly along ŝc
+/// (Φ = 0, no axis, so σ = 0), else s × ŝc normalised.
 #[inline(always)]
-fn eigen_axis(module: &Module, s: &Vector3<f64>, n: f64, angles: &Angles) -> Result<Vector3<f64>, UpdateError> {
+fn eigen_axis(module: &Module, angles: &Angles) -> Result<Vector3<f64>, UpdateError> {
     if PI - angles.phi < module.parameters.smallAngle {
         // §1.2.3, s ≈ −ŝc: ê is the fixed axis of eqs. (8)-(9).
         checked_eHat180(module)
-    } else if angles.d >= 0.0 || angles.w >= NEAR_OPPOSITION * n {
-        Ok(if angles.w == 0.0 { Vector3::zeros() } else { unit_vector(&angles.cross, angles.w) })
+    } else if angles.w != 0.0 {
+        Ok(unit_vector(&angles.cross, angles.w))
+    } else if angles.d >= 0.0 {
+        Ok(Vector3::zeros())
     } else {
-        // Within about 1e-14 rad of −ŝc even `cross_with_axis` is not accurate enough.
-        match axis_near_opposition(s, &module.parameters.sHatBdyCmd) {
-            Some(axis) => Ok(axis),
-            // Exactly opposite: no axis from eq. (1); eqs. (8)-(9) give it, whatever
-            // smallAngle is.
-            None => checked_eHat180(module),
-        }
+        // Exactly opposite: no axis from eq. (1); eqs. (8)-(9) give it, whatever smallAngle is.
+        checked_eHat180(module)
     }
 }
 
@@ -448,23 +452,20 @@ fn exact_difference(x: f64, a: f64, b: f64) -> f64 {
     (x - product) - error
 }
 
-/// Below this |s × ŝc| / |s| (about 1.4e-14, within about that angle of −ŝc), the axis comes
-/// from `axis_near_opposition`: `cross_with_axis` keeps its error below an ulp only above it.
-const NEAR_OPPOSITION: f64 = 1.4210854715202004e-14; // 2^-46
+/// Below this (|s × ŝc| / |s|)², within about 1.4e-14 rad of ±ŝc, s × ŝc comes from
+/// `cross_from_exact_products`: `cross_with_axis` keeps its error below an ulp only above it.
+const NEAR_COLLINEAR_SQUARED: f64 = 2.0194839173657902e-28; // (2^-46)²
 
-/// Eq. (1) within `NEAR_OPPOSITION` of −ŝc: s × ŝc with each component an exact difference
-/// of products (two exact products from `two_product`, subtracted and rounded about once),
-/// so within 2 ulps even for vectors parallel to within an ulp. `None` where s × ŝc is
-/// exactly zero.
+/// s × ŝc with each component an exact difference of products (two exact products from
+/// `two_product`, subtracted and rounded about once), so within 2 ulps even for vectors
+/// parallel to within an ulp, and exactly zero where s is exactly parallel to ŝc.
 #[inline(always)]
-fn axis_near_opposition(s: &Vector3<f64>, c: &Vector3<f64>) -> Option<Vector3<f64>> {
-    let accurate = Vector3::new(
+fn cross_from_exact_products(s: &Vector3<f64>, c: &Vector3<f64>) -> Vector3<f64> {
+    Vector3::new(
         difference_of_products(s.y, c.z, s.z, c.y),
         difference_of_products(s.z, c.x, s.x, c.z),
         difference_of_products(s.x, c.y, s.y, c.x),
-    );
-    let norm = norm_of_small(&accurate);
-    (norm != 0.0).then(|| unit_vector(&accurate, norm))
+    )
 }
 
 /// How far |eHat180_B|² may be from 1, and eHat180_B·ŝc from 0: a few roundings of the
@@ -616,8 +617,9 @@ fn two_product(a: f64, b: f64) -> (f64, f64) {
     (p, (((a_high * b_high - p) + a_high * b_low) + a_low * b_high) + a_low * b_low)
 }
 
-/// 2^-968: from this |a·b| up, the last bit of a·b's exact value, at least 2^-1074, is on the
-/// grid of doubles, so Dekker's partial products and the fused multiply-add are both exact.
+/// 2^-968: from this |p| = |fl(a·b)| up, the last bit of a·b's exact value, at least 2^-1074,
+/// is on the grid of doubles, so Dekker's partial products and the fused multiply-add are
+/// both exact.
 #[cfg(any(test, sunsafepoint_hardware_fma))]
 const EXACT_PRODUCT_MIN: f64 = 4.008336720017946e-292;
 
@@ -797,8 +799,8 @@ mod tests {
     }
 
     /// The axis of eq. (1) from u × ŝc, against an FMA cross product, for s from about
-    /// 1e-14 rad (`NEAR_OPPOSITION`) to 1 rad of −ŝc and of ŝc, any axis, |s| in [2^-32, 2^32];
-    /// below that bound, the exact cross product `axis_near_opposition`, for s one to a
+    /// 1e-14 rad (`NEAR_COLLINEAR_SQUARED`) to 1 rad of −ŝc and of ŝc, any axis, |s| in
+    /// [2^-32, 2^32]; below that bound, the exact cross product `cross_from_exact_products`, for s one to a
     /// few ulps from −ŝc.
     // Verifies: SSP-ACC-8, SSP-FS-7
     #[test]
@@ -815,7 +817,7 @@ mod tests {
             let s = (c * (side * angle.cos()) + perpendicular * angle.sin()) * size;
             let n = s.norm();
             let d = s.dot(&c);
-            if s.cross(&c).norm() < NEAR_OPPOSITION * n {
+            if s.cross(&c).norm_squared() < NEAR_COLLINEAR_SQUARED * n * n {
                 continue;
             }
             let cross = cross_with_axis(&s, &c, if d >= 0.0 { n } else { -n });
@@ -824,14 +826,16 @@ mod tests {
             worst = worst.max((axis - reference).amax());
         }
         let mut check_near = |s: Vector3<f64>, c: &Vector3<f64>| {
-            if let Some(axis) = axis_near_opposition(&s, c) {
-                worst = worst.max((axis - fma_cross(&s, c).normalize()).amax());
+            let cross = cross_from_exact_products(&s, c);
+            let norm = norm_of_small(&cross);
+            if norm != 0.0 {
+                worst = worst.max((unit_vector(&cross, norm) - fma_cross(&s, c).normalize()).amax());
             }
         };
         for _ in 0..2_000 {
             let c = Vector3::new(draw(&mut state) - 0.5, draw(&mut state) - 0.5, draw(&mut state) - 0.5).normalize();
-            for component in 0..3 {
-                let mut s = -c;
+            for (component, side) in (0..3).flat_map(|component| [(component, -1.0), (component, 1.0)]) {
+                let mut s = c * side;
                 s[component] = f64::from_bits(s[component].to_bits() + 1 + (draw(&mut state) * 4.0) as u64);
                 check_near(s, &c);
             }
@@ -854,6 +858,27 @@ mod tests {
         assert_eq!(u.sunAngleErr, Some(0.0));
         assert_eq!(u.sunMnvrVec, Some(Vector3::zeros()));
         assert_eq!(u.guidance.omega_BR_B, Vector3::new(0.1, 0.0, 0.0));
+    }
+
+    /// A sun heading exactly along any ŝc, not only a body axis (where |s| ŝc rounds, so u
+    /// is not zero), and exactly parallel to it at other lengths: σ = 0, Φ = 0, a zero axis.
+    /// Verifies: SSP-BR-2, SSP-TLM-2
+    #[test]
+    fn exact_alignment_with_any_axis_has_a_zero_axis() {
+        let mut state = 0x6A09_E667_F3BC_C908u64;
+        // An axis for which |s| ŝc rounds (the last bit of |s| is off), then random ones.
+        let first = Vector3::new(-0.2770690485193966, -0.42010754450699406, 0.09314206261974156);
+        let random =
+            (0..100_000).map(|_| Vector3::new(draw(&mut state) - 0.5, draw(&mut state) - 0.5, draw(&mut state) - 0.5));
+        for raw in core::iter::once(first).chain(random) {
+            let Ok(module) = reset(&Parameters::new(raw)) else { continue };
+            let c = module.parameters.sHatBdyCmd;
+            for s in [c, c * 4.0, c * 0.125] {
+                let u = update(&module, &s, &Vector3::zeros()).expect("accepted");
+                assert_eq!((u.sunMnvrVec, u.sunAngleErr), (Some(Vector3::zeros()), Some(0.0)), "ŝc = {c:?}, s = {s:?}");
+                assert_eq!(u.guidance.sigma_BR, Vector3::zeros());
+            }
+        }
     }
 
     /// With smallAngle = 0 a sun heading exactly opposite ŝc = b3 leaves eq. (1) no axis:

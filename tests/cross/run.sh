@@ -128,6 +128,18 @@ check() {
     echo "    $(python3 tests/cross/library_text.py "$out/$name/cross_check.map" "$out/$name/libsunsafepoint.a" 2>&1)"
 }
 
+# uses NAME OBJDUMP PATTERN WHAT: the linked update uses the processor's square root and
+# fused multiply-add where build.rs is to find them (PATTERN, an extended regex of mnemonics);
+# a build that no longer finds them fails here, as its bits would not show it.
+uses() {
+    if [ "$("$2" -d --disassemble=SunSafePoint_updateNav "$out/$1/cross_check.elf" | grep -cE "$3")" -gt 0 ]; then
+        echo "    the update uses the processor's $4"
+    else
+        failed=1
+        echo "FAIL $1: the update does not use the processor's $4 ($3)"
+    fi
+}
+
 # link_failed NAME TRIPLE PROCESSOR EMULATOR: the result line of a target whose link failed.
 link_failed() {
     failed=1
@@ -154,11 +166,13 @@ if link m7 arm-none-eabi-gcc -mcpu=cortex-m7 -mfpu=fpv5-d16 "${cortex_m[@]}" "${
     check m7 "thumbv7em-none-eabihf+fp64" Cortex-M7 "qemu-system-arm -M mps2-an500" "$t" \
         qemu-system-arm -M mps2-an500 "${semihosting[@]}" -chardev "file,id=console,path=$out/m7/out.txt" \
         -kernel "$out/m7/cross_check.elf"
+    uses m7 arm-none-eabi-objdump 'vsqrt\.f64' 'square root' && uses m7 arm-none-eabi-objdump 'vfn?m[as]\.f64' 'fused multiply-add'
 else link_failed m7 "thumbv7em-none-eabihf+fp64" Cortex-M7 "qemu-system-arm -M mps2-an500"; fi
 
 t=$SECONDS
 if link ppc powerpc-linux-gnu-gcc -static -Wl,--gc-sections "${src[@]}" c_tests/cross/hosted.c; then
     check ppc powerpc-unknown-linux-gnu "PowerPC 32 BE" "qemu-ppc" "$t" qemu-ppc "$out/ppc/cross_check.elf"
+    uses ppc powerpc-linux-gnu-objdump '\bfn?m(add|sub)\b' 'fused multiply-add'
 else link_failed ppc powerpc-unknown-linux-gnu "PowerPC 32 BE" "qemu-ppc"; fi
 
 t=$SECONDS
@@ -167,11 +181,13 @@ if link leon3 sparc64-linux-gnu-gcc -m32 -mcpu=leon3 -fno-pie -no-pie -static -T
     "${src[@]}" c_tests/cross/leon3.c; then
     check leon3 sparc-unknown-none-elf "SPARC V8 LEON3" "qemu-system-sparc -M leon3_generic" "$t" \
         qemu-system-sparc -M leon3_generic -nographic -monitor none -kernel "$out/leon3/cross_check.elf"
+    uses leon3 sparc64-linux-gnu-objdump '\bfsqrtd\b' 'square root'
 else link_failed leon3 sparc-unknown-none-elf "SPARC V8 LEON3" "qemu-system-sparc -M leon3_generic"; fi
 
 t=$SECONDS
 if link riscv64 riscv64-linux-gnu-gcc -static -Wl,--gc-sections "${src[@]}" c_tests/cross/hosted.c; then
     check riscv64 riscv64gc-unknown-linux-gnu "RISC-V RV64GC" "qemu-riscv64" "$t" qemu-riscv64 "$out/riscv64/cross_check.elf"
+    uses riscv64 riscv64-linux-gnu-objdump 'fsqrt\.d' 'square root' && uses riscv64 riscv64-linux-gnu-objdump 'fn?m(add|sub)\.d' 'fused multiply-add'
 else link_failed riscv64 riscv64gc-unknown-linux-gnu "RISC-V RV64GC" "qemu-riscv64"; fi
 
 # ---- The bare-metal example (examples/bare-metal): a 10 Hz guidance loop on the M4F ----------

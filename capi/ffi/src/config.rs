@@ -4,7 +4,7 @@
 #![allow(non_snake_case)]
 
 use crate::messages::AttGuidMsgPayload;
-use sunsafepoint_core::guidance::{Guidance, Parameters};
+use sunsafepoint_core::guidance::Guidance;
 use sunsafepoint_core::Vector3;
 
 /// Value of `SunSafePointConfig::resetState` after a successful `SunSafePoint_reset`.
@@ -56,28 +56,6 @@ pub struct SunSafePointConfig {
     pub sunMnvrVec: [f64; 3],
     /// State owned by the module: `SUNSAFEPOINT_RESET_DONE` after a successful reset.
     pub resetState: u32,
-}
-
-impl SunSafePointConfig {
-    /// The user-set parameters of the config at `config`, as the core sees them, read field
-    /// by field (an update reads only what it uses: no copy of the telemetry).
-    ///
-    /// # Safety
-    /// `config` is non-NULL, aligned and valid for reads, and no other thread writes it.
-    #[inline(always)]
-    pub(crate) unsafe fn parameters_at(config: *const Self) -> Parameters {
-        // SAFETY: the caller's guarantees; each read copies one field, so no reference to
-        // the caller's memory exists.
-        unsafe {
-            Parameters {
-                sHatBdyCmd: Vector3::from((*config).sHatBdyCmd),
-                minUnitMag: (*config).minUnitMag,
-                smallAngle: (*config).smallAngle,
-                omega_RN_B: Vector3::from((*config).omega_RN_B),
-                sunAxisSpinRate: (*config).sunAxisSpinRate,
-            }
-        }
-    }
 }
 
 impl From<&Guidance> for AttGuidMsgPayload {

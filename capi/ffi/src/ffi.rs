@@ -17,7 +17,7 @@
 use crate::config::{to_array, SunSafePointConfig, SUNSAFEPOINT_RESET_DONE};
 use crate::messages::{AttGuidMsgPayload, IMUSensorBodyMsgPayload, NavAttMsgPayload};
 use core::ffi::{c_char, CStr};
-use sunsafepoint_core::guidance::{self, Module, ResetError, SunHeading, UpdateError};
+use sunsafepoint_core::guidance::{self, Module, Parameters, ResetError, SunHeading, UpdateError};
 use sunsafepoint_core::Vector3;
 
 /// [-] The shortest `sHatBdyCmd` a reset accepts, before normalising it (as Basilisk's
@@ -146,7 +146,7 @@ pub unsafe extern "C" fn SunSafePoint_reset(config: *mut SunSafePointConfig, cal
     let config = checked!(config);
     // SAFETY: non-NULL and aligned (checked above); the caller guarantees that it points to
     // a valid config that no other thread accesses during the call.
-    let parameters = unsafe { SunSafePointConfig::parameters_at(config) };
+    let parameters = unsafe { parameters_at(config) };
     match guidance::reset(&parameters) {
         Ok(module) => {
             // SAFETY: as above, and valid for writes; whole fields written through the raw
@@ -260,6 +260,26 @@ pub unsafe extern "C" fn SunSafePoint_updateNav(
     unsafe { update_with_rate(config, sunDirectionInMsg, imuInMsg, rate_of, attGuidanceOutMsg) }
 }
 
+/// The user-set parameters of the config at `config`, as the core sees them, read field by
+/// field (an update reads only what it uses: no copy of the telemetry).
+///
+/// # Safety
+/// `config` is non-NULL, aligned and valid for reads, and no other thread writes it.
+#[inline(always)]
+unsafe fn parameters_at(config: *const SunSafePointConfig) -> Parameters {
+    // SAFETY: the caller's guarantees; each read copies one field, so no reference to the
+    // caller's memory exists.
+    unsafe {
+        Parameters {
+            sHatBdyCmd: Vector3::from((*config).sHatBdyCmd),
+            minUnitMag: (*config).minUnitMag,
+            smallAngle: (*config).smallAngle,
+            omega_RN_B: Vector3::from((*config).omega_RN_B),
+            sunAxisSpinRate: (*config).sunAxisSpinRate,
+        }
+    }
+}
+
 /// The part both update entry points share. `rate_of` reads the body rate from the
 /// checked rate message pointer (`AngVelBody` or `omega_BN_B`), by value.
 ///
@@ -290,7 +310,7 @@ unsafe fn update_with_rate<M>(
             rate_of(imuInMsg),
             (*sunDirectionInMsg).vehSunPntBdy,
             (*config).resetState,
-            SunSafePointConfig::parameters_at(config),
+            parameters_at(config),
             (*config).eHat180_B,
         )
     };
