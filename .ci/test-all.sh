@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every test of sunsafepoint, in stages, on a fresh machine: it installs what it needs
 # (Debian packages with apt-get, Python packages pinned in tests/requirements.txt into
-# .venv, cargo-tarpaulin from crates.io) and runs, cheapest first:
+# .venv) and runs, cheapest first:
 #
 #   lint      cargo fmt --check, clippy and rustdoc (warnings are errors), cppcheck + MISRA C:2012
 #   rust      cargo test: the core, the C ABI from Rust, the header drift check, the main job
@@ -11,7 +11,9 @@
 #   fuzz      a short libFuzzer run of reset and update
 #   python    the Basilisk extension built and installed, then pytest: Basilisk 2.12.1 and
 #             exact arithmetic as oracles, the extension, the FMUs, the requirements trace
-#   coverage  line coverage of src/ and capi/ffi/src/ by the Rust tests (cargo-tarpaulin; 100 %)
+#   coverage  line coverage of src/ and capi/ffi/src/ by the Rust tests: rustc's
+#             -C instrument-coverage, Debian's llvm-profdata-22 and llvm-cov-22 (100 %;
+#             the per-file table by .ci/line_coverage.py)
 #
 # `bash .ci/test-all.sh` runs them all and then checks that the working tree is as clean as
 # it was (no lockfile or generated file changed, nothing untracked that .gitignore does not
@@ -113,16 +115,37 @@ stage_python() {
 }
 
 stage_coverage() {
-    step "coverage: line coverage of src/ and capi/ffi/src/ by the Rust tests (cargo-tarpaulin, LLVM engine; 100 % required)"
-    if ! cargo tarpaulin --version 2> /dev/null | grep -q '0\.37\.5'; then
-        cargo install --locked cargo-tarpaulin --version 0.37.5
-    fi
-    # Instrumented, so in a target directory of its own: the core (src/) and the C API
-    # (capi/ffi/src/). The C ABI test runs C programs in processes of their own, which add no
-    # coverage here.
-    cargo tarpaulin --locked --engine llvm --skip-clean --target-dir target/tarpaulin \
-        --include-files 'src/*' 'capi/ffi/src/*' --out Stdout --out Json --output-dir target/tarpaulin --fail-under 100 \
-        -- --skip memo_checks_pass_when_called_from_c
+    step "coverage: line coverage of src/ and capi/ffi/src/ by the Rust tests (-C instrument-coverage, llvm-cov; 100 % required)"
+    # rustc's source-based coverage, read with Debian's LLVM tools of rustc's LLVM major
+    # (rustc 1.95: LLVM 22; llvm-22 22.1.x reads its profiles).
+    command -v llvm-profdata-22 > /dev/null && command -v llvm-cov-22 > /dev/null || apt_install llvm-22
+    # Instrumented, so in a target directory of its own. The same tests as `rust` of the
+    # default members (the core, the C crates), without the C ABI test: its C programs run in
+    # processes of their own and add nothing here. No --target: with one, the crates that are
+    # both proc-macro and test dependencies (syn, cc, ...) would be built twice. So build
+    # scripts and proc-macros are instrumented too; their profiles go to the same folder (not
+    # into the source tree) and match no function of the test executables.
+    local dir="$PWD/target/coverage"
+    local cargo_test=(cargo test --locked --tests --target-dir "$dir")
+    rm -rf "$dir/profraw"
+    mkdir -p "$dir/profraw"
+    export RUSTFLAGS="-C instrument-coverage" LLVM_PROFILE_FILE="$dir/profraw/%m-%p.profraw"
+    # The test executables, for llvm-cov's -object.
+    "${cargo_test[@]}" --no-run --quiet --message-format=json-render-diagnostics > "$dir/build.json"
+    local objects=()
+    mapfile -t objects < <(python3 -c 'import json, sys
+for line in open(sys.argv[1]):
+    m = json.loads(line)
+    if m.get("reason") == "compiler-artifact" and m.get("executable") and m["profile"]["test"]:
+        print(m["executable"])' "$dir/build.json")
+    [ ${#objects[@]} -gt 0 ] || { echo "coverage: cargo named no test executable" >&2; return 1; }
+    "${cargo_test[@]}" --quiet -- --skip memo_checks_pass_when_called_from_c
+    unset RUSTFLAGS LLVM_PROFILE_FILE
+    llvm-profdata-22 merge --sparse "$dir"/profraw/*.profraw -o "$dir/tests.profdata"
+    local sources=(src/*.rs capi/ffi/src/*.rs)
+    llvm-cov-22 export --format=lcov --instr-profile="$dir/tests.profdata" \
+        "${objects[0]}" "${objects[@]/#/-object=}" "${sources[@]}" > "$dir/lcov.info"
+    python3 .ci/line_coverage.py "$dir/lcov.info" "${sources[@]}"
 }
 
 setup
