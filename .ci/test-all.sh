@@ -47,12 +47,29 @@ apt_install() {
 
 setup() {
     step "setup: system tools and the Python environment (.venv)"
-    local missing=()
-    command -v pkg-config > /dev/null || missing+=(pkg-config)
-    command -v cppcheck > /dev/null || missing+=(cppcheck)
+    # The Debian packages of every stage to run, in one apt-get call (each call is an
+    # `apt-get update` and a round of triggers). The stages' scripts still install what they
+    # miss themselves: these lists only spare them the calls.
+    local wanted=(pkg-config cppcheck) missing=() package stage
+    # CROSS_PACKAGES: the cross stage's (tests/cross/run.sh).
+    source tests/cross/debian_rust.sh
+    for stage in "${stages[@]}"; do
+        case $stage in
+            cross) wanted+=("${CROSS_PACKAGES[@]}") ;;
+            # tests/windows/build.sh and tests/windows/run.sh
+            windows) wanted+=(rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64 wine64) ;;
+            coverage) wanted+=(llvm-22) ;;
+        esac
+    done
+    for package in "${wanted[@]}"; do
+        dpkg-query -W -f='${Status}' "$package" 2> /dev/null | grep -q "install ok installed" || missing+=("$package")
+    done
     # Debian's python3 needs python3-venv for `python3 -m venv`.
     python3 -c 'import ensurepip' 2> /dev/null || missing+=(python3-venv)
-    if [ ${#missing[@]} -gt 0 ]; then apt_install "${missing[@]}"; fi
+    if [ ${#missing[@]} -gt 0 ]; then
+        echo "installing ${missing[*]}"
+        apt_install "${missing[@]}"
+    fi
     python3 -m venv .venv
     .venv/bin/python -m pip install --quiet --disable-pip-version-check -r tests/requirements.txt
     export PATH="$PWD/.venv/bin:$PATH"
