@@ -15,21 +15,12 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../common/expect.h"
 #include "../common/update_inputs.h"
 #include "sunsafepoint.h"
 
 static int failures = 0;
 static int through_nav = 0;
-
-#define EXPECT(cond, ...)                                   \
-    do {                                                    \
-        if (!(cond)) {                                      \
-            fprintf(stderr, "FAIL line %d: ", __LINE__);    \
-            fprintf(stderr, __VA_ARGS__);                   \
-            fprintf(stderr, "\n");                          \
-            failures++;                                     \
-        }                                                   \
-    } while (0)
 
 static void good_config(SunSafePointConfig *config) {
     memset(config, 0, sizeof *config);

@@ -12,21 +12,12 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../common/expect.h"
 #include "../common/update_inputs.h"
 #include "sunsafepoint.h"
 
 static int failures = 0;
 static int through_nav = 0;
-
-#define EXPECT(cond, ...)                                \
-    do {                                                 \
-        if (!(cond)) {                                   \
-            fprintf(stderr, "FAIL line %d: ", __LINE__); \
-            fprintf(stderr, __VA_ARGS__);                \
-            fprintf(stderr, "\n");                       \
-            failures++;                                  \
-        }                                                \
-    } while (0)
 
 int main(int argc, char **argv) {
     static const double sun_x[3] = {1.0, 0.0, 0.0}, short_sun[3] = {0.5, 0.0, 0.0}, near_axis[3] = {0.01, 0.0, 1.0};
