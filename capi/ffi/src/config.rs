@@ -1,5 +1,5 @@
-//! `SunSafePointConfig`: the C-visible module configuration and state, and its conversion
-//! to the core's [`Parameters`].
+//! `SunSafePointConfig`: the C-visible module configuration and state (the update reads
+//! its parameters field by field, in ffi.rs), and the guidance message from the core's.
 
 #![allow(non_snake_case)]
 
