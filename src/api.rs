@@ -69,10 +69,10 @@ impl SunSafePoint {
     /// ```
     pub fn update(&mut self, sun: &Vector3<f64>, omega_BN_B: &Vector3<f64>) -> Result<UpdateOutput, UpdateError> {
         let update = guidance::update(&self.module, sun, omega_BN_B)?;
-        if let Some(angle) = update.sunAngleErr {
+        if let Some(angle) = update.sunAngleErr() {
             self.sunAngleErr = angle;
         }
-        if let Some(axis) = update.sunMnvrVec {
+        if let Some(axis) = update.sunMnvrVec() {
             self.sunMnvrVec = axis;
         }
         Ok(UpdateOutput { guidance: update.guidance, sun: update.sun })

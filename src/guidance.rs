@@ -102,7 +102,7 @@ impl Module {
     /// So no stored state can make an update succeed with a non-finite value or |σ| > 1.
     #[inline(always)]
     pub fn from_reset_state(parameters: Parameters, eHat180_B: Vector3<f64>) -> Result<Module, ResetError> {
-        if valid_threshold(parameters.minUnitMag) & valid_threshold(parameters.smallAngle) {
+        if valid_thresholds(parameters.minUnitMag, parameters.smallAngle) {
             Ok(Module { parameters, eHat180_B })
         } else {
             Err(ResetError::Parameter)
@@ -171,6 +171,10 @@ impl SunHeading {
 
 /// One update's guidance and telemetry. Telemetry that a branch does not define is `None`,
 /// and the caller keeps its previous value (as Basilisk does).
+///
+/// The telemetry is held as plain values with what defines them, and read as options
+/// ([`Update::sunAngleErr`], [`Update::sunMnvrVec`]): an `Option<f64>` carried through the
+/// branches is moved byte by byte on 32-bit processors, a plain double is not.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Update {
     /// The guidance message.
@@ -178,11 +182,34 @@ pub struct Update {
     /// Which branch the guidance is: the sun heading used, or the no-sun guidance because
     /// the heading was too short or not finite.
     pub sun: SunHeading,
+    /// Φ where the heading was used, else 0.
+    angle: f64,
+    /// ê where a rotation is commanded (`rotation`), else zero.
+    axis: Vector3<f64>,
+    rotation: bool,
+}
+
+impl Update {
     /// `[rad]` Φ, the angle between `s` and ŝc; `None` when no sun heading is available.
-    pub sunAngleErr: Option<f64>,
-    /// [-] The unit eigen-axis ê of σ; `None` when no rotation is commanded
-    /// (no sun heading, or `s` within `smallAngle` of ŝc). Zero where `s` is exactly ŝc.
-    pub sunMnvrVec: Option<Vector3<f64>>,
+    #[inline(always)]
+    pub fn sunAngleErr(&self) -> Option<f64> {
+        if self.sun.is_used() {
+            Some(self.angle)
+        } else {
+            None
+        }
+    }
+
+    /// [-] The unit eigen-axis ê of σ; `None` when no rotation is commanded (no sun heading,
+    /// or `s` within `smallAngle` of ŝc). Zero where `s` is exactly ŝc.
+    #[inline(always)]
+    pub fn sunMnvrVec(&self) -> Option<Vector3<f64>> {
+        if self.rotation {
+            Some(self.axis)
+        } else {
+            None
+        }
+    }
 }
 
 /// Validates the parameters and derives the module state (memo §1.2.3, eqs. 8-9).
@@ -218,6 +245,15 @@ fn check_tuning(p: &Parameters) -> Result<(), ResetError> {
 #[inline(always)]
 fn valid_threshold(x: f64) -> bool {
     (0.0..=f64::MAX).contains(&x)
+}
+
+/// `valid_threshold` of both, decided in the usual case from their high words alone: a
+/// double's high word is below that of +∞ exactly when it is +0 or positive and finite, and
+/// the OR of two words is at least either. Only −0 and two large values take the exact test.
+#[inline(always)]
+fn valid_thresholds(a: f64, b: f64) -> bool {
+    let high_word = |x: f64| (x.to_bits() >> 32) as u32;
+    (high_word(a) | high_word(b)) < high_word(f64::INFINITY) || (valid_threshold(a) & valid_threshold(b))
 }
 
 /// Memo eqs. (8)-(9): ê180 = ŝc × b1 normalised, or ŝc × b2 where ŝc is close to b1.
@@ -265,15 +301,17 @@ pub fn update(module: &Module, sun: &Vector3<f64>, omega_BN_B: &Vector3<f64>) ->
             Update {
                 guidance: rate_errors(attitude.sigma_BR, omega_BN_B, omega_RN_B),
                 sun: SunHeading::Used,
-                sunAngleErr: Some(attitude.phi),
-                sunMnvrVec: attitude.sunMnvrVec,
+                angle: attitude.phi,
+                axis: attitude.sunMnvrVec,
+                rotation: attitude.rotation,
             }
         }
         heading => Update {
             guidance: rate_errors(Vector3::zeros(), omega_BN_B, p.omega_RN_B),
             sun: if heading.is_some() { SunHeading::BelowMinUnitMag } else { SunHeading::NotFinite },
-            sunAngleErr: None,
-            sunMnvrVec: None,
+            angle: 0.0,
+            axis: Vector3::zeros(),
+            rotation: false,
         },
     };
     // σ, Φ and ê are finite by construction (a checked unit axis times tan(Φ/4) ≤ 1). A
@@ -321,7 +359,9 @@ struct AttitudeError {
     /// The eigen-axis ê (`sunMnvrVec`) where a rotation is commanded, zero where s is
     /// exactly ŝc (no axis exists); `None` where s is within `smallAngle` of ŝc (§1.2.3: no
     /// correction is commanded, and the telemetry keeps its previous axis).
-    sunMnvrVec: Option<Vector3<f64>>,
+    sunMnvrVec: Vector3<f64>,
+    /// Whether a rotation is commanded (`sunMnvrVec` defined).
+    rotation: bool,
 }
 
 /// Eqs. (1)-(3) with the collinear cases of §1.2.3, for a sun heading `s` of norm `n`,
@@ -333,13 +373,13 @@ fn attitude_error(module: &Module, s: &Vector3<f64>, n: f64, n2: f64) -> Result<
     let phi = angles.phi;
     if phi < module.parameters.smallAngle {
         // §1.2.3, s ≈ ŝc: pointing is good enough, no correction.
-        return Ok(AttitudeError { sigma_BR: Vector3::zeros(), phi, sunMnvrVec: None });
+        return Ok(AttitudeError { sigma_BR: Vector3::zeros(), phi, sunMnvrVec: Vector3::zeros(), rotation: false });
     }
     let eHat = eigen_axis(module, &angles)?;
     // Eq. (3). For d ≥ 0, Φ ≤ π/2 and |σ| ≤ tan(π/8): only the d < 0 side can round past 1.
     let sigma = eHat * angles.tan_quarter_phi(n);
     let sigma_BR = if angles.d < 0.0 { onto_principal_set(sigma) } else { sigma };
-    Ok(AttitudeError { sigma_BR, phi, sunMnvrVec: Some(eHat) })
+    Ok(AttitudeError { sigma_BR, phi, sunMnvrVec: eHat, rotation: true })
 }
 
 /// The angle between s and ŝc, as the half-angle identities need it (see
@@ -738,6 +778,23 @@ mod tests {
         *state
     }
 
+    /// The high-word test of the two thresholds decides exactly as the plain comparison of
+    /// each, on every pair of edge values: ±0, subnormals, powers of two up to the largest
+    /// (pairs whose high words OR to +∞'s), ±∞ and NaNs of both signs.
+    /// Verifies: SSP-POL-6
+    #[test]
+    fn thresholds_high_word_test_is_the_comparison() {
+        let mut values = vec![0.0, -0.0, f64::MIN_POSITIVE, 5e-324, f64::MAX, f64::INFINITY, f64::NAN, 1.0, 0.1];
+        values.extend((-1074..=1023).step_by(7).map(|e| 2f64.powi(e)));
+        values.extend([1.5e308, 8.98846567431158e307, 1.7976931348623155e308]);
+        let with_signs: Vec<f64> = values.iter().flat_map(|&x| [x, -x]).collect();
+        for &a in &with_signs {
+            for &b in &with_signs {
+                assert_eq!(valid_thresholds(a, b), valid_threshold(a) & valid_threshold(b), "{a:e}, {b:e}");
+            }
+        }
+    }
+
     /// Dekker's product with the split into 26-bit halves is exact: p + e equals a·b as an
     /// integer computation (a·b − p formed in 128-bit integers at the exact product's
     /// exponent), for factors with full 53-bit mantissas, and e is bit for bit what a
@@ -855,8 +912,8 @@ mod tests {
         let u = update(&module(Vector3::z(), 0.0), &Vector3::new(0.0, 0.0, 2.5), &Vector3::new(0.1, 0.0, 0.0))
             .expect("accepted");
         assert_eq!(u.guidance.sigma_BR, Vector3::zeros());
-        assert_eq!(u.sunAngleErr, Some(0.0));
-        assert_eq!(u.sunMnvrVec, Some(Vector3::zeros()));
+        assert_eq!(u.sunAngleErr(), Some(0.0));
+        assert_eq!(u.sunMnvrVec(), Some(Vector3::zeros()));
         assert_eq!(u.guidance.omega_BR_B, Vector3::new(0.1, 0.0, 0.0));
     }
 
@@ -875,7 +932,11 @@ mod tests {
             let c = module.parameters.sHatBdyCmd;
             for s in [c, c * 4.0, c * 0.125] {
                 let u = update(&module, &s, &Vector3::zeros()).expect("accepted");
-                assert_eq!((u.sunMnvrVec, u.sunAngleErr), (Some(Vector3::zeros()), Some(0.0)), "ŝc = {c:?}, s = {s:?}");
+                assert_eq!(
+                    (u.sunMnvrVec(), u.sunAngleErr()),
+                    (Some(Vector3::zeros()), Some(0.0)),
+                    "ŝc = {c:?}, s = {s:?}"
+                );
                 assert_eq!(u.guidance.sigma_BR, Vector3::zeros());
             }
         }
@@ -890,8 +951,8 @@ mod tests {
         let good = module(Vector3::z(), 0.0);
         let u = update(&good, &Vector3::new(0.0, 0.0, -3.0), &Vector3::zeros()).expect("accepted");
         assert_eq!(u.guidance.sigma_BR, Vector3::y());
-        assert_eq!(u.sunMnvrVec, Some(Vector3::y()));
-        assert_eq!(u.sunAngleErr, Some(PI));
+        assert_eq!(u.sunMnvrVec(), Some(Vector3::y()));
+        assert_eq!(u.sunAngleErr(), Some(PI));
         for edited in [Vector3::new(0.0, 2.0, 0.0), Vector3::z(), Vector3::new(0.0, f64::NAN, 0.0)] {
             let module = Module { parameters: good.parameters, eHat180_B: edited };
             assert_eq!(

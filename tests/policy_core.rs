@@ -35,7 +35,7 @@ fn reset_outcome(result: &Result<Module, ResetError>) -> String {
 
 fn update_outcome(result: &Result<Update, UpdateError>) -> String {
     match result {
-        Ok(u) if u.sunAngleErr.is_some() => "update ok (sun)".into(),
+        Ok(u) if u.sunAngleErr().is_some() => "update ok (sun)".into(),
         Ok(u) if u.sun == SunHeading::NotFinite => "update ok (no sun: heading not finite)".into(),
         Ok(_) => "update ok (no sun)".into(),
         Err(e) => format!("update refused {e:?}"),
@@ -178,10 +178,10 @@ fn check_accepted(module: &Module, sun: &Vector3<f64>, rate: &Vector3<f64>, u: &
     ensure(sigma_within_unit_ball(&g.sigma_BR), || format!("|sigma_BR| > 1: {:?}", g.sigma_BR))?;
     ensure(g.domega_RN_B == Vector3::zeros(), || "domega_RN_B is not zero (eq. 6)".into())?;
     ensure(bits(&g.omega_BR_B) == bits(&(rate - g.omega_RN_B)), || "omega_BR_B is not eq. (5)".into())?;
-    ensure(u.sunAngleErr.is_none_or(f64::is_finite), || "sunAngleErr not finite".into())?;
-    ensure(u.sunMnvrVec.as_ref().is_none_or(finite), || "sunMnvrVec not finite".into())?;
+    ensure(u.sunAngleErr().is_none_or(f64::is_finite), || "sunAngleErr not finite".into())?;
+    ensure(u.sunMnvrVec().as_ref().is_none_or(finite), || "sunMnvrVec not finite".into())?;
 
-    let available = u.sunAngleErr.is_some();
+    let available = u.sunAngleErr().is_some();
     ensure(available == u.sun.is_used(), || "sunAngleErr defined where the heading was not used".into())?;
     // A non-finite heading gives the no-sun guidance, marked as such; a finite one never is.
     ensure(finite(sun) != (u.sun == SunHeading::NotFinite), || format!("heading {sun:?} marked {:?}", u.sun))?;
@@ -192,7 +192,7 @@ fn check_accepted(module: &Module, sun: &Vector3<f64>, rate: &Vector3<f64>, u: &
     }
     if !available {
         // §1.2.2: no attitude error, the search rate as reference.
-        ensure(g.sigma_BR == Vector3::zeros() && u.sunMnvrVec.is_none(), || {
+        ensure(g.sigma_BR == Vector3::zeros() && u.sunMnvrVec().is_none(), || {
             "no-sun branch commands a rotation".into()
         })?;
         return ensure(bits(&g.omega_RN_B) == bits(&q.omega_RN_B), || "no-sun reference rate is not omega_RN_B".into());
@@ -206,7 +206,7 @@ fn check_accepted(module: &Module, sun: &Vector3<f64>, rate: &Vector3<f64>, u: &
     let spin_tolerance = 8.0 * U * q.sunAxisSpinRate.abs().max(1e-150);
     ensure((g.omega_RN_B - spin).amax() <= spin_tolerance, || "omega_RN_B is not eq. (4)".into())?;
     let phi = angle(sun, &c);
-    let got_phi = u.sunAngleErr.unwrap();
+    let got_phi = u.sunAngleErr().unwrap();
     ensure((got_phi - phi).abs() <= 32.0 * U, || format!("sunAngleErr {got_phi}, want {phi}"))?;
 
     let margin = 64.0 * U;
@@ -216,13 +216,13 @@ fn check_accepted(module: &Module, sun: &Vector3<f64>, rate: &Vector3<f64>, u: &
     }
     if phi < sa {
         // §1.2.3, aligned: no correction and no eigen-axis.
-        return ensure(g.sigma_BR == Vector3::zeros() && u.sunMnvrVec.is_none(), || "aligned, yet σ ≠ 0".into());
+        return ensure(g.sigma_BR == Vector3::zeros() && u.sunMnvrVec().is_none(), || "aligned, yet σ ≠ 0".into());
     }
     let t = (phi / 4.0).tan();
     if PI - phi < sa {
         // §1.2.3, opposed: the fixed axis of eqs. (8)-(9).
         let want = module.eHat180_B() * t;
-        ensure(u.sunMnvrVec == Some(module.eHat180_B()), || "opposed, yet ê is not eHat180_B".into())?;
+        ensure(u.sunMnvrVec() == Some(module.eHat180_B()), || "opposed, yet ê is not eHat180_B".into())?;
         return ensure((g.sigma_BR - want).amax() <= margin, || format!("σ {:?}, want {want:?}", g.sigma_BR));
     }
     // Eqs. (1)-(3). ê is ill-conditioned near 180°, by 1/sin Φ.
@@ -330,7 +330,7 @@ fn sigma_is_invariant_under_power_of_two_scaling() {
         let scaled_module = guidance::reset(&scaled_p).unwrap();
         let a = guidance::update(&module, &sun, &rate).expect("moderate inputs");
         let b = guidance::update(&scaled_module, &scaled, &rate).expect("moderate inputs");
-        tally.record(if a.sunAngleErr.is_some() { "identical (sun)" } else { "identical (no sun)" });
+        tally.record(if a.sunAngleErr().is_some() { "identical (sun)" } else { "identical (no sun)" });
         // Equal, except where an output component falls below the normal range: a
         // subnormal result has fewer digits, and may round (or keep the sign of its zero)
         // differently.
@@ -338,8 +338,8 @@ fn sigma_is_invariant_under_power_of_two_scaling() {
             let g = &u.guidance;
             let mut v: Vec<f64> =
                 [g.sigma_BR, g.omega_BR_B, g.omega_RN_B, g.domega_RN_B].iter().flatten().copied().collect();
-            v.extend(u.sunAngleErr);
-            v.extend(u.sunMnvrVec.iter().flatten());
+            v.extend(u.sunAngleErr());
+            v.extend(u.sunMnvrVec().iter().flatten());
             v
         };
         let (va, vb) = (values(&a), values(&b));
@@ -384,7 +384,7 @@ fn sigma_is_invariant_under_positive_scaling() {
         ensure((ga.omega_BR_B - gb.omega_BR_B).amax() <= rate_tolerance + 4.0 * U * rate.amax(), || {
             "omega_BR_B moved".into()
         })?;
-        ensure((a.sunAngleErr.unwrap() - b.sunAngleErr.unwrap()).abs() <= 32.0 * U, || "sunAngleErr moved".into())
+        ensure((a.sunAngleErr().unwrap() - b.sunAngleErr().unwrap()).abs() <= 32.0 * U, || "sunAngleErr moved".into())
     });
 }
 
@@ -437,7 +437,7 @@ fn outputs_rotate_with_the_problem() {
         ensure((rotate(&ga.sigma_BR) - gb.sigma_BR).amax() <= sigma_tolerance, || format!("σ {ga:?} vs {gb:?}"))?;
         ensure((rotate(&ga.omega_RN_B) - gb.omega_RN_B).amax() <= 64.0 * U * rate_scale, || "ω_RN".into())?;
         ensure((rotate(&ga.omega_BR_B) - gb.omega_BR_B).amax() <= 64.0 * U * rate_scale, || "ω_BR".into())?;
-        let angles = (a.sunAngleErr, b.sunAngleErr);
+        let angles = (a.sunAngleErr(), b.sunAngleErr());
         ensure(
             match angles {
                 (Some(x), Some(y)) => (x - y).abs() <= 64.0 * U,
@@ -494,9 +494,9 @@ fn aligned_and_opposed_branches_switch_at_small_angle() {
                 (true, true) => "opposed: eHat180 axis",
                 (true, false) => "just outside opposed: eq. (3)",
             });
-            ensure((u.sunAngleErr.unwrap() - phi).abs() <= 1e-12, || "sunAngleErr".into())?;
+            ensure((u.sunAngleErr().unwrap() - phi).abs() <= 1e-12, || "sunAngleErr".into())?;
             match (opposed, inside) {
-                (false, true) => ensure(got == Vector3::zeros() && u.sunMnvrVec.is_none(), || format!("{got:?}")),
+                (false, true) => ensure(got == Vector3::zeros() && u.sunMnvrVec().is_none(), || format!("{got:?}")),
                 (true, true) => {
                     let (e180, _) = memo_ehat180(&c);
                     let want = e180 * (phi / 4.0).tan();
@@ -578,7 +578,7 @@ fn sun_availability_switches_exactly_at_min_unit_mag() {
                 let module = guidance::reset(&Parameters { minUnitMag, ..params }).unwrap();
                 let u = guidance::update(&module, &sun, &Vector3::zeros()).expect("finite");
                 tally.record(if want { "sun" } else { "no sun" });
-                ensure(u.sunAngleErr.is_some() == want, || format!("|s| = {norm:e}, minUnitMag = {minUnitMag:e}"))?;
+                ensure(u.sunAngleErr().is_some() == want, || format!("|s| = {norm:e}, minUnitMag = {minUnitMag:e}"))?;
             }
             Ok(())
         },
@@ -630,7 +630,7 @@ fn nonfinite_sun_heading_gives_the_no_sun_guidance() {
                 let u = guidance::update(&module, &sun, &rate).unwrap();
                 assert_eq!(u.sun, SunHeading::NotFinite);
                 assert_eq!(guidance_bits(&u.guidance), guidance_bits(&short.guidance), "{sun:?}");
-                assert_eq!((u.sunAngleErr, u.sunMnvrVec), (None, None));
+                assert_eq!((u.sunAngleErr(), u.sunMnvrVec()), (None, None));
                 let out = api.update(&sun, &rate).unwrap();
                 assert_eq!(
                     (guidance_bits(&out.guidance), out.sun),

@@ -117,6 +117,12 @@ macro_rules! checked {
     }};
 }
 
+/// Neither NULL nor misaligned: what `checked!` lets through, as one value.
+#[inline(always)]
+fn usable<T>(ptr: *const T) -> bool {
+    !ptr.is_null() & ptr.is_aligned()
+}
+
 /// Validates the parameters, normalises `sHatBdyCmd` in place and computes `eHat180_B`
 /// (memo eqs. 8-9). Call before the first update and again after changing `sHatBdyCmd`
 /// (the tuning parameters take effect at the next update: see `SunSafePointConfig`).
@@ -295,11 +301,14 @@ unsafe fn update_with_rate<M>(
     rate_of: impl FnOnce(*const M) -> [f64; 3],
     attGuidanceOutMsg: *mut AttGuidMsgPayload,
 ) -> i32 {
-    // 1. Every pointer checked, in the documented order, before anything is read.
-    let imuInMsg = checked!(imuInMsg);
-    let sunDirectionInMsg = checked!(sunDirectionInMsg);
-    let attGuidanceOutMsg = checked!(attGuidanceOutMsg);
-    let config = checked!(config);
+    // 1. Every pointer checked before anything is read: all four at once, and one by one in
+    // the documented order only to name the first at fault.
+    if !(usable(imuInMsg) & usable(sunDirectionInMsg) & usable(attGuidanceOutMsg) & usable(config)) {
+        checked!(imuInMsg);
+        checked!(sunDirectionInMsg);
+        checked!(attGuidanceOutMsg);
+        checked!(config);
+    }
     // 2. The inputs, by value.
     // SAFETY: each pointer is non-NULL and aligned (checked above) and valid for reads (the
     // caller's guarantee); each read copies one field, so no reference to caller memory
@@ -329,10 +338,10 @@ unsafe fn update_with_rate<M>(
             // first, so where it overlaps the config the telemetry written after it stands.
             unsafe {
                 attGuidanceOutMsg.write(AttGuidMsgPayload::from(&update.guidance));
-                if let Some(angle) = update.sunAngleErr {
+                if let Some(angle) = update.sunAngleErr() {
                     (*config).sunAngleErr = angle;
                 }
-                if let Some(axis) = update.sunMnvrVec {
+                if let Some(axis) = update.sunMnvrVec() {
                     (*config).sunMnvrVec = to_array(&axis);
                 }
             }

@@ -358,8 +358,9 @@ fn run_sequence((mut config, steps): (SunSafePointConfig, Vec<Step>), tally: &Ta
                                         && out.omega_RN_B.map(f64::to_bits) == bits(&g.omega_RN_B),
                                     || "the output message differs from the core's guidance".into(),
                                 )?;
-                                let angle = u.sunAngleErr.map_or(config_before[12], f64::to_bits);
-                                let axis = u.sunMnvrVec.map_or(config_before[13..16].try_into().unwrap(), |v| bits(&v));
+                                let angle = u.sunAngleErr().map_or(config_before[12], f64::to_bits);
+                                let axis =
+                                    u.sunMnvrVec().map_or(config_before[13..16].try_into().unwrap(), |v| bits(&v));
                                 ensure(config_after[12] == angle && config_after[13..16] == axis, || {
                                     "telemetry differs from the core's".into()
                                 })?;
