@@ -8,7 +8,7 @@ use std::process::Command;
 
 fn main() {
     println!(
-        "cargo::rustc-check-cfg=cfg(sunsafepoint_hardware_double, sunsafepoint_hardware_sqrt, sunsafepoint_hardware_fma)"
+        "cargo::rustc-check-cfg=cfg(sunsafepoint_hardware_double, sunsafepoint_hardware_sqrt, sunsafepoint_hardware_fma, sunsafepoint_fma_sqrt)"
     );
     println!("cargo::rerun-if-changed=build.rs");
     println!("cargo::rerun-if-env-changed=RUSTC_BOOTSTRAP");
@@ -44,7 +44,7 @@ fn main() {
         // The D extension: fsqrt.d and fmadd.d.
         "riscv32" | "riscv64" => (has("d"), has("d")),
         // fmadd is in every PowerPC FPU (not in the SPE cores); fsqrt is optional (the
-        // 750/RAD750 lacks it), so the square root stays the libm crate's.
+        // 750/RAD750 lacks it), so the square root is Newton's, with fmadd.
         "powerpc" | "powerpc64" => (false, !spe),
         // SPARC V8 has fsqrtd, and no fused multiply-add.
         "sparc" | "sparc64" => (true, false),
@@ -57,6 +57,11 @@ fn main() {
     }
     if fma {
         println!("cargo::rustc-cfg=sunsafepoint_hardware_fma");
+    }
+    // Where the square root would be software, Newton's iteration on the fused multiply-add
+    // is several times cheaper than the libm crate's integer one.
+    if fma && !sqrt && !matches!(arch.as_str(), "x86" | "x86_64" | "aarch64") {
+        println!("cargo::rustc-cfg=sunsafepoint_fma_sqrt");
     }
 }
 

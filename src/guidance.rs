@@ -670,15 +670,67 @@ fn length(v: &Vector3<f64>) -> f64 {
 }
 
 /// √x, correctly rounded: the processor's instruction where it has one for doubles
-/// (build.rs), else the `libm` crate's (the instruction on x86-64 and AArch64, software
-/// elsewhere). Both give the same bits.
+/// (build.rs); Newton's iteration on the fused multiply-add where the processor has that
+/// and no square root (`newton_sqrt`: PowerPC); else the `libm` crate's (the instruction on
+/// x86-64 and AArch64, software elsewhere). All give the same bits.
 #[inline(always)]
 fn sqrt(x: f64) -> f64 {
     #[cfg(sunsafepoint_hardware_sqrt)]
     let root = core::f64::math::sqrt(x);
-    #[cfg(not(sunsafepoint_hardware_sqrt))]
+    #[cfg(all(sunsafepoint_fma_sqrt, not(sunsafepoint_hardware_sqrt)))]
+    let root = newton_sqrt(x);
+    #[cfg(not(any(sunsafepoint_hardware_sqrt, sunsafepoint_fma_sqrt)))]
     let root = libm::sqrt(x);
     root
+}
+
+/// High words of 2^-960 and 2^960, the range `newton_sqrt` computes itself.
+#[cfg(any(test, sunsafepoint_fma_sqrt))]
+const NEWTON_SQRT_MIN_HIGH: u32 = (1023 - 960) << 20;
+#[cfg(any(test, sunsafepoint_fma_sqrt))]
+const NEWTON_SQRT_MAX_HIGH: u32 = (1023 + 960) << 20;
+/// The high word of the classic first guess of 1/√x from the bits of x, within 3.5 %.
+#[cfg(any(test, sunsafepoint_fma_sqrt))]
+const RSQRT_GUESS_HIGH: u32 = 0x5FE6_EB50;
+
+/// √x, correctly rounded, from fused multiply-adds, for x in [2^-960, 2^960) (any other x:
+/// the `libm` crate's). `mul_add` is the processor's instruction, or in tests a correctly
+/// rounded fused multiply-add in software.
+///
+/// Three Newton steps for 1/√x from a first guess within 3.5 % leave it within 4e-11; one
+/// more step on √x itself, g + (x − g²)/(2√x) with g = x/√x, puts its exact value within
+/// 3e-21 relative of √x, so y, that value rounded, is at most one double away from the
+/// correctly rounded root. Which of y⁻, y, y⁺ that is follows from the midpoints m between
+/// neighbours, m² = y·y± + (y± − y)²/4: x − y·y± is a multiple of (ulp y)²/2 and the last
+/// term is less, so √x > m⁺ exactly when x − y·y⁺ > 0, and √x < m⁻ exactly when x − y·y⁻ ≤ 0
+/// (x = m² cannot happen). A fused multiply-add rounds x − y·y± once, which keeps its sign:
+/// in this range it is never below 2^-1064, so never rounds to zero.
+#[cfg(any(test, sunsafepoint_fma_sqrt))]
+#[inline(always)]
+fn newton_sqrt(x: f64) -> f64 {
+    let high = (x.to_bits() >> 32) as u32;
+    if high.wrapping_sub(NEWTON_SQRT_MIN_HIGH) >= NEWTON_SQRT_MAX_HIGH - NEWTON_SQRT_MIN_HIGH {
+        return libm::sqrt(x);
+    }
+    #[cfg(sunsafepoint_fma_sqrt)]
+    let mul_add = core::f64::math::mul_add;
+    #[cfg(not(sunsafepoint_fma_sqrt))]
+    let mul_add = f64::mul_add;
+    let half = 0.5 * x;
+    let mut r = f64::from_bits(u64::from(RSQRT_GUESS_HIGH - (high >> 1)) << 32);
+    for _ in 0..3 {
+        r *= mul_add(-half, r * r, 1.5);
+    }
+    let g = x * r;
+    let y = mul_add(0.5 * r, mul_add(-g, g, x), g);
+    let (above, below) = (f64::from_bits(y.to_bits() + 1), f64::from_bits(y.to_bits() - 1));
+    if mul_add(-y, above, x) > 0.0 {
+        above
+    } else if mul_add(-y, below, x) <= 0.0 {
+        below
+    } else {
+        y
+    }
 }
 
 /// Mantissa bits below the high half of `split_in_halves`: 53 − 27 = 26 bits stay above.
@@ -776,6 +828,61 @@ mod tests {
         *state ^= *state >> 7;
         *state ^= *state << 17;
         *state
+    }
+
+    /// Newton's square root (PowerPC) is correctly rounded: bit for bit the `libm` crate's on
+    /// random doubles over all its range, on the squares of midpoints between neighbouring
+    /// doubles and their neighbours (the hardest cases to round), next to powers of two, and
+    /// outside its range (where it is the `libm` crate's by construction).
+    // Verifies: SSP-FS-7
+    #[test]
+    fn newton_sqrt_is_correctly_rounded() {
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut cases = Vec::new();
+        for _ in 0..200_000 {
+            let bits = next();
+            // Exponents from -961 to 961, full random mantissas.
+            let exponent = (bits >> 52) % 1923 + 1023 - 961;
+            cases.push(f64::from_bits(exponent << 52 | bits & ((1 << 52) - 1)));
+            // (y + ulp/2)² rounded, and its neighbours: √ of these is within a hair of a
+            // midpoint.
+            let y = f64::from_bits((bits >> 12 | 0x3FF0_0000_0000_0000) & !1) * 2f64.powi((bits % 900) as i32 - 450);
+            let ulp = f64::from_bits(y.to_bits() + 1) - y;
+            let (hi, lo) = two_product(y + 0.0, y);
+            let m2 = hi + (lo + y * ulp);
+            for step in [-2i64, -1, 0, 1, 2] {
+                cases.push(f64::from_bits(m2.to_bits().wrapping_add_signed(step)));
+            }
+        }
+        // x = Z² − c² for odd Z = 2^53 + c and 2^54 − c (c odd): a double whose root lies
+        // just below the midpoint Z/2 between two doubles, by about c²/(2Z) of their spacing.
+        for c in (1..40_000u64).step_by(2) {
+            for (z, x_mantissa, x_exponent) in
+                [((1u128 << 53) + c as u128, (1 << 52) + c, 54), ((1 << 54) - c as u128, (1 << 53) - c, 55)]
+            {
+                assert_eq!(z * z - (c * c) as u128, (x_mantissa as u128) << x_exponent);
+                for scale in [-900, -2, 0, 2, 800] {
+                    cases.push(x_mantissa as f64 * 2f64.powi(x_exponent + scale - 106));
+                }
+            }
+        }
+        for e in -960..960 {
+            let p = 2f64.powi(e);
+            for step in -3i64..=3 {
+                cases.push(f64::from_bits(p.to_bits().wrapping_add_signed(step)));
+            }
+        }
+        cases.extend([0.0, -0.0, 5e-324, f64::MIN_POSITIVE, 1e-300, 1e300, f64::MAX, f64::INFINITY, -1.0, f64::NAN]);
+        for x in cases {
+            let (got, want) = (newton_sqrt(x), libm::sqrt(x));
+            assert!(got.to_bits() == want.to_bits() || got.is_nan() && want.is_nan(), "√{x:e}: {got:e}, want {want:e}");
+        }
     }
 
     /// The high-word test of the two thresholds decides exactly as the plain comparison of

@@ -51,7 +51,10 @@
 #![cfg_attr(not(test), no_std)]
 #![forbid(unsafe_code)]
 // core's square root and fused multiply-add, where build.rs found the processor has them.
-#![cfg_attr(any(sunsafepoint_hardware_sqrt, sunsafepoint_hardware_fma), feature(core_float_math))]
+#![cfg_attr(
+    any(sunsafepoint_hardware_sqrt, sunsafepoint_hardware_fma, sunsafepoint_fma_sqrt),
+    feature(core_float_math)
+)]
 
 pub mod api;
 pub mod guidance;
