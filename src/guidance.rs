@@ -559,11 +559,10 @@ const PI_LO: f64 = 1.2246467991473532e-16;
 
 /// The low mantissa bits of 16 y/x + 2⁵² that hold the integer k (≤ 16 + rounding: 5 bits).
 const NEAREST_SIXTEENTH_MASK: u64 = 31;
-/// The last index of `ATAN_SIXTEENTHS` (k = 16, atan(1)).
-const ATAN_TABLE_LAST: usize = ATAN_SIXTEENTHS.len() - 1;
 
-/// atan(k/16) for k = 0..=16, each as the sum of two doubles (from 50-digit arithmetic).
-const ATAN_SIXTEENTHS: [(f64, f64); 17] = [
+/// atan(k/16) for every k the 5 bits can hold, k = 0..=31, each as the sum of two doubles
+/// (from 50-digit arithmetic). Only k ≤ 16 occurs (y ≤ x); the rest spare the index a clamp.
+const ATAN_SIXTEENTHS: [(f64, f64); NEAREST_SIXTEENTH_MASK as usize + 1] = [
     (0.0, 0.0),
     (0.06241880999595735, -1.5490756308295046e-18),
     (0.12435499454676144, -3.1253241424539383e-18),
@@ -581,6 +580,21 @@ const ATAN_SIXTEENTHS: [(f64, f64); 17] = [
     (0.7188299996216245, -2.1478388444456983e-17),
     (0.7531512809621944, -2.4256934659182068e-17),
     (core::f64::consts::FRAC_PI_4, 3.061616997868383e-17),
+    (0.8156919233162234, -1.071456562778743e-17),
+    (0.844153986113171, -4.841337011934917e-17),
+    (0.870903457075653, -2.269823590747287e-17),
+    (0.8960553845713439, 2.923876285774305e-17),
+    (0.9197196053504169, -4.057439412852768e-17),
+    (0.9420000403794636, 5.4608374858466876e-17),
+    (0.9629943306809362, -3.9866605952107524e-18),
+    (0.982793723247329, 1.3903311031230998e-17),
+    (1.0014831356942346, 9.438308023545392e-17),
+    (1.0191413442663497, 1.0004018869366799e-17),
+    (1.0358412530088001, 3.194313981784504e-17),
+    (1.0516502125483738, -9.650564731467514e-17),
+    (1.0666303653157436, -5.956589637160375e-17),
+    (1.0808390005411683, -1.5676322511359073e-17),
+    (1.09432890732119, -5.490676155022364e-18),
 ];
 
 /// atan(y/x) for 0 ≤ y ≤ x, x > 0 (y a few ulps above x from rounding is fine), within
@@ -594,20 +608,26 @@ fn atan_of_ratio(y: f64, x: f64) -> f64 {
     // k is the integer nearest 16 y/x, read off the low bits of 16 y/x + 2⁵² (where doubles
     // are 1 apart, so the addition rounds to an integer) rather than by a float-to-integer
     // conversion, which Rust saturates at some cost. It is at most 16 for y ≤ x (1 + a few
-    // ulps); the clamp to the last entry keeps the index in the table whatever the input.
+    // ulps); the table has an entry for every value of the bits, whatever the input.
     let q = y / x;
-    let k = (((16.0 * q + TWO_POW_52).to_bits() & NEAREST_SIXTEENTH_MASK) as usize).min(ATAN_TABLE_LAST);
-    // For k = 0 (y/x < 1/32, the whole of the aligned branch) r is y/x itself.
-    let r = if k == 0 {
-        q
-    } else {
-        let c = k as f64 * 0.0625;
-        (y - c * x) / (x + c * y)
-    };
+    let k = ((16.0 * q + TWO_POW_52).to_bits() & NEAREST_SIXTEENTH_MASK) as usize;
+    // For k = 0 (y/x < 1/32, the whole of the aligned branch) r is y/x itself, and the
+    // table's entry is zero.
+    if k == 0 {
+        return atan_series(q);
+    }
+    let c = k as f64 * 0.0625;
+    let r = (y - c * x) / (x + c * y);
+    let (hi, lo) = ATAN_SIXTEENTHS[k];
+    hi + (lo + atan_series(r))
+}
+
+/// atan(r) for |r| ≤ 1/32 (plus rounding), to r⁹ (see `atan_of_ratio`).
+#[inline(always)]
+fn atan_series(r: f64) -> f64 {
     let z = r * r;
     let series = z * ((-1.0 / 3.0 + z * (1.0 / 5.0)) + (z * z) * (-1.0 / 7.0 + z * (1.0 / 9.0)));
-    let (hi, lo) = ATAN_SIXTEENTHS[k];
-    hi + (lo + (r + r * series))
+    r + r * series
 }
 
 /// Keeps σ on the |σ| ≤ 1 set. For Φ ∈ [0, π], |σ| = tan(Φ/4) ≤ 1 already; only rounding in
