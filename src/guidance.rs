@@ -709,6 +709,11 @@ fn sqrt(x: f64) -> f64 {
 const NEWTON_SQRT_MIN_HIGH: u32 = (1023 - 960) << 20;
 #[cfg(any(test, sunsafepoint_fma_sqrt))]
 const NEWTON_SQRT_MAX_HIGH: u32 = (1023 + 960) << 20;
+/// 2^-53 (1 + 2^-25): y ± y·this, rounded, are the doubles next to a positive normal y. The
+/// step lies strictly between half the spacing and 1.5 times it on either side, the spacing
+/// below a power of two being half that above.
+#[cfg(any(test, sunsafepoint_fma_sqrt))]
+const NEIGHBOUR_STEP: f64 = 1.110223057712381e-16;
 /// The high word of the classic first guess of 1/√x from the bits of x, within 3.5 %.
 #[cfg(any(test, sunsafepoint_fma_sqrt))]
 const RSQRT_GUESS_HIGH: u32 = 0x5FE6_EB50;
@@ -720,7 +725,7 @@ const RSQRT_GUESS_HIGH: u32 = 0x5FE6_EB50;
 /// Three Newton steps for 1/√x from a first guess within 3.5 % leave it within 4e-11; one
 /// more step on √x itself, g + (x − g²)/(2√x) with g = x/√x, puts its exact value within
 /// 3e-21 relative of √x, so y, that value rounded, is at most one double away from the
-/// correctly rounded root. Which of y⁻, y, y⁺ that is follows from the midpoints m between
+/// correctly rounded root. Which of its neighbours y⁻, y⁺ or itself that is follows from the midpoints m between
 /// neighbours, m² = y·y± + (y± − y)²/4: x − y·y± is a multiple of (ulp y)²/2 and the last
 /// term is less, so √x > m⁺ exactly when x − y·y⁺ > 0, and √x < m⁻ exactly when x − y·y⁻ ≤ 0
 /// (x = m² cannot happen). A fused multiply-add rounds x − y·y± once, which keeps its sign:
@@ -743,7 +748,8 @@ fn newton_sqrt(x: f64) -> f64 {
     }
     let g = x * r;
     let y = mul_add(0.5 * r, mul_add(-g, g, x), g);
-    let (above, below) = (f64::from_bits(y.to_bits() + 1), f64::from_bits(y.to_bits() - 1));
+    let step = y * NEIGHBOUR_STEP;
+    let (above, below) = (y + step, y - step);
     if mul_add(-y, above, x) > 0.0 {
         above
     } else if mul_add(-y, below, x) <= 0.0 {
