@@ -123,7 +123,11 @@ pub enum ResetError {
 /// Why an update refused its inputs. The module's state and output are left untouched.
 /// (A sun heading with a NaN or infinite component is not refused: since release 1.2.0 the
 /// update gives the no-sun guidance, with [`SunHeading::NotFinite`].)
+///
+/// A word wide: `Result<Update, UpdateError>` keeps the error in the bytes of σ's first
+/// component, and one byte there makes 32-bit processors move that double byte by byte.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[repr(u32)]
 pub enum UpdateError {
     /// The body rate has a NaN or infinite component.
     BodyRate,
