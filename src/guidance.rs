@@ -24,7 +24,8 @@
 //! - Φ and tan(Φ/4) come from half-angle identities of |s|, s·ŝc and |s × ŝc| (see
 //!   `angles_to_commanded_axis`), accurate over the whole of [0, π]; the one arctangent is a
 //!   short series after a table reduction (`atan_of_ratio`), not a library call.
-//! - Square roots are the processor's instruction where it has one (`sqrt`, build.rs).
+//! - Square roots are correctly rounded: the processor's instruction where it has one, else
+//!   Newton's iteration on its fused multiply-add, else the `libm` crate's (`sqrt`, build.rs).
 //!
 //! The instruction counts per update are measured by `benches/run_instruction_counts.sh`
 //! and `benches/cross/run.sh` (docs/performance.md, docs/targets.md); some of the shapes
@@ -864,7 +865,7 @@ mod tests {
     /// random doubles over all its range, on the squares of midpoints between neighbouring
     /// doubles and their neighbours (the hardest cases to round), next to powers of two, and
     /// outside its range (where it is the `libm` crate's by construction).
-    // Verifies: SSP-FS-7
+    // Verifies: SSP-FS-8
     #[test]
     fn newton_sqrt_is_correctly_rounded() {
         let mut state = 0x2545_F491_4F6C_DD1Du64;
