@@ -362,8 +362,9 @@ struct AttitudeError {
     /// Φ (`sunAngleErr`).
     phi: f64,
     /// The eigen-axis ê (`sunMnvrVec`) where a rotation is commanded, zero where s is
-    /// exactly ŝc (no axis exists); `None` where s is within `smallAngle` of ŝc (§1.2.3: no
-    /// correction is commanded, and the telemetry keeps its previous axis).
+    /// exactly ŝc (no axis exists); also zero where s is within `smallAngle` of ŝc, and then
+    /// `rotation` is false (§1.2.3: no correction is commanded, and the telemetry keeps its
+    /// previous axis).
     sunMnvrVec: Vector3<f64>,
     /// Whether a rotation is commanded (`sunMnvrVec` defined).
     rotation: bool,
@@ -709,32 +710,41 @@ fn sqrt(x: f64) -> f64 {
     root
 }
 
-/// High words of 2^-960 and 2^960, the range `newton_sqrt` computes itself.
+/// High words of 2^-900 and 2^900, the range `newton_sqrt` computes itself: there every
+/// residual `nearest_root` tests is a normal double (at least 2^-1016), so a processor that
+/// flushes subnormal results to zero still keeps its sign.
 #[cfg(any(test, sunsafepoint_fma_sqrt))]
-const NEWTON_SQRT_MIN_HIGH: u32 = (1023 - 960) << 20;
+const NEWTON_SQRT_MIN_HIGH: u32 = (1023 - 900) << 20;
 #[cfg(any(test, sunsafepoint_fma_sqrt))]
-const NEWTON_SQRT_MAX_HIGH: u32 = (1023 + 960) << 20;
-/// 2^-53 (1 + 2^-25): y ± y·this, rounded, are the doubles next to a positive normal y. The
-/// step lies strictly between half the spacing and 1.5 times it on either side, the spacing
-/// below a power of two being half that above.
+const NEWTON_SQRT_MAX_HIGH: u32 = (1023 + 900) << 20;
+/// 2^-53 (1 + 2^-25): y ± y·this, rounded, are the doubles next to y for any y from 2^-996
+/// up (the step is then normal): it lies strictly between half the spacing and 1.5 times it
+/// on either side, the spacing below a power of two being half that above.
 #[cfg(any(test, sunsafepoint_fma_sqrt))]
 const NEIGHBOUR_STEP: f64 = 1.110223057712381e-16;
 /// The high word of the classic first guess of 1/√x from the bits of x, within 3.5 %.
 #[cfg(any(test, sunsafepoint_fma_sqrt))]
 const RSQRT_GUESS_HIGH: u32 = 0x5FE6_EB50;
 
-/// √x, correctly rounded, from fused multiply-adds, for x in [2^-960, 2^960) (any other x:
-/// the `libm` crate's). `mul_add` is the processor's instruction, or in tests a correctly
-/// rounded fused multiply-add in software.
+/// The fused multiply-add a·b + c, rounded once: the processor's instruction, or in tests
+/// (on the host, without one) the standard library's, in software.
+#[cfg(any(test, sunsafepoint_fma_sqrt))]
+#[inline(always)]
+fn fused_multiply_add(a: f64, b: f64, c: f64) -> f64 {
+    #[cfg(sunsafepoint_fma_sqrt)]
+    let sum = core::f64::math::mul_add(a, b, c);
+    #[cfg(not(sunsafepoint_fma_sqrt))]
+    let sum = f64::mul_add(a, b, c);
+    sum
+}
+
+/// √x, correctly rounded, from fused multiply-adds, for x in [2^-900, 2^900) (any other x:
+/// the `libm` crate's).
 ///
 /// Three Newton steps for 1/√x from a first guess within 3.5 % leave it within 4e-11; one
 /// more step on √x itself, g + (x − g²)/(2√x) with g = x/√x, puts its exact value within
 /// 3e-21 relative of √x, so y, that value rounded, is at most one double away from the
-/// correctly rounded root. Which of its neighbours y⁻, y⁺ or itself that is follows from the midpoints m between
-/// neighbours, m² = y·y± + (y± − y)²/4: x − y·y± is a multiple of (ulp y)²/2 and the last
-/// term is less, so √x > m⁺ exactly when x − y·y⁺ > 0, and √x < m⁻ exactly when x − y·y⁻ ≤ 0
-/// (x = m² cannot happen). A fused multiply-add rounds x − y·y± once, which keeps its sign:
-/// in this range it is never below 2^-1064, so never rounds to zero.
+/// correctly rounded root, which `nearest_root` picks.
 #[cfg(any(test, sunsafepoint_fma_sqrt))]
 #[inline(always)]
 fn newton_sqrt(x: f64) -> f64 {
@@ -742,22 +752,29 @@ fn newton_sqrt(x: f64) -> f64 {
     if high.wrapping_sub(NEWTON_SQRT_MIN_HIGH) >= NEWTON_SQRT_MAX_HIGH - NEWTON_SQRT_MIN_HIGH {
         return libm::sqrt(x);
     }
-    #[cfg(sunsafepoint_fma_sqrt)]
-    let mul_add = core::f64::math::mul_add;
-    #[cfg(not(sunsafepoint_fma_sqrt))]
-    let mul_add = f64::mul_add;
     let half = 0.5 * x;
     let mut r = f64::from_bits(u64::from(RSQRT_GUESS_HIGH - (high >> 1)) << 32);
     for _ in 0..3 {
-        r *= mul_add(-half, r * r, 1.5);
+        r *= fused_multiply_add(-half, r * r, 1.5);
     }
     let g = x * r;
-    let y = mul_add(0.5 * r, mul_add(-g, g, x), g);
+    nearest_root(x, fused_multiply_add(0.5 * r, fused_multiply_add(-g, g, x), g))
+}
+
+/// The correctly rounded √x, from a double y at most one double away from it (x in
+/// [2^-900, 2^900)). Which of y's neighbours y⁻, y⁺ or y itself that is follows from the
+/// midpoints m between neighbours, m² = y·y± + (y± − y)²/4: x − y·y± is a multiple of
+/// (ulp y)²/2 and the last term is less, so √x > m⁺ exactly when x − y·y⁺ > 0, and √x < m⁻
+/// exactly when x − y·y⁻ ≤ 0 (x = m² cannot happen). A fused multiply-add rounds x − y·y±
+/// once, which keeps its sign.
+#[cfg(any(test, sunsafepoint_fma_sqrt))]
+#[inline(always)]
+fn nearest_root(x: f64, y: f64) -> f64 {
     let step = y * NEIGHBOUR_STEP;
     let (above, below) = (y + step, y - step);
-    if mul_add(-y, above, x) > 0.0 {
+    if fused_multiply_add(-y, above, x) > 0.0 {
         above
-    } else if mul_add(-y, below, x) <= 0.0 {
+    } else if fused_multiply_add(-y, below, x) <= 0.0 {
         below
     } else {
         y
@@ -862,9 +879,10 @@ mod tests {
     }
 
     /// Newton's square root (PowerPC) is correctly rounded: bit for bit the `libm` crate's on
-    /// random doubles over all its range, on the squares of midpoints between neighbouring
-    /// doubles and their neighbours (the hardest cases to round), next to powers of two, and
-    /// outside its range (where it is the `libm` crate's by construction).
+    /// random doubles of every exponent, on the hardest cases to round (roots a hair above or
+    /// below a midpoint between neighbouring doubles), next to powers of two and outside its
+    /// range; and its last step, `nearest_root`, picks the correctly rounded root from
+    /// either neighbour of it as from the root itself.
     // Verifies: SSP-FS-8
     #[test]
     fn newton_sqrt_is_correctly_rounded() {
@@ -875,45 +893,67 @@ mod tests {
             state ^= state << 17;
             state
         };
-        let mut cases = Vec::new();
-        for _ in 0..200_000 {
-            let bits = next();
-            // Exponents from -961 to 961, full random mantissas.
-            let exponent = (bits >> 52) % 1923 + 1023 - 961;
-            cases.push(f64::from_bits(exponent << 52 | bits & ((1 << 52) - 1)));
-            // (y + ulp/2)² rounded, and its neighbours: √ of these is within a hair of a
-            // midpoint.
-            let y = f64::from_bits((bits >> 12 | 0x3FF0_0000_0000_0000) & !1) * 2f64.powi((bits % 900) as i32 - 450);
-            let ulp = f64::from_bits(y.to_bits() + 1) - y;
-            let (hi, lo) = two_product(y + 0.0, y);
-            let m2 = hi + (lo + y * ulp);
-            for step in [-2i64, -1, 0, 1, 2] {
-                cases.push(f64::from_bits(m2.to_bits().wrapping_add_signed(step)));
-            }
+        // Doubles x = M·2^(e-108) from integers with Z² ∓ c = M·2^e, Z odd and 54 bits wide, so
+        // that √x is within c/(2Z) of the midpoint Z·2^-55 (in units of the spacing there).
+        let mut hard = Vec::new();
+        for c in (1..40_000u128).step_by(2) {
+            // Below a midpoint: Z² − c² = 2^54 (2^52 + c) and 2^55 (2^53 − c).
+            hard.push(((1 << 52) + c, 54));
+            hard.push(((1 << 53) - c, 55));
         }
-        // x = Z² − c² for odd Z = 2^53 + c and 2^54 − c (c odd): a double whose root lies
-        // just below the midpoint Z/2 between two doubles, by about c²/(2Z) of their spacing.
-        for c in (1..40_000u64).step_by(2) {
-            for (z, x_mantissa, x_exponent) in
-                [((1u128 << 53) + c as u128, (1 << 52) + c, 54), ((1 << 54) - c as u128, (1 << 53) - c, 55)]
-            {
-                assert_eq!(z * z - (c * c) as u128, (x_mantissa as u128) << x_exponent);
-                for scale in [-900, -2, 0, 2, 800] {
-                    cases.push(x_mantissa as f64 * 2f64.powi(x_exponent + scale - 106));
+        for k in (7..40_000u128).step_by(8) {
+            // Above a midpoint: Z² + k ≡ 0 mod 2^55 (Hensel's lifting of an odd root of −k,
+            // which exists for k ≡ 7 mod 8), with Z in [2^53, 2^54).
+            let mut z: u128 = 1;
+            for bit in 3..55 {
+                if (z * z + k) >> bit & 1 == 1 {
+                    z += 1 << (bit - 1);
+                }
+            }
+            let modulus = 1u128 << 55;
+            for root in [z, modulus - z, (z + (1 << 54)) % modulus, (modulus - z + (1 << 54)) % modulus] {
+                if ((1 << 53)..(1 << 54)).contains(&root) {
+                    assert_eq!((root * root + k) % modulus, 0);
+                    hard.push(((root * root + k) >> 55, 55));
                 }
             }
         }
-        for e in -960..960 {
+        let mut cases = Vec::new();
+        for (mantissa, exponent) in hard {
+            assert!(mantissa < 1 << 53);
+            for scale in [-840, -2, 0, 2, 800] {
+                cases.push(mantissa as f64 * 2f64.powi(exponent + scale - 108));
+            }
+        }
+        for _ in 0..200_000 {
+            let bits = next();
+            cases.push(f64::from_bits(bits & !(1 << 63)));
+            cases.push(f64::from_bits(bits >> 12));
+        }
+        for e in -1074..1024 {
             let p = 2f64.powi(e);
             for step in -3i64..=3 {
                 cases.push(f64::from_bits(p.to_bits().wrapping_add_signed(step)));
             }
         }
-        cases.extend([0.0, -0.0, 5e-324, f64::MIN_POSITIVE, 1e-300, 1e300, f64::MAX, f64::INFINITY, -1.0, f64::NAN]);
+        cases.extend([0.0, -0.0, 5e-324, f64::MIN_POSITIVE, f64::MAX, f64::INFINITY, -1.0, f64::NAN]);
+        let (mut above, mut below) = (0, 0);
         for x in cases {
             let (got, want) = (newton_sqrt(x), libm::sqrt(x));
             assert!(got.to_bits() == want.to_bits() || got.is_nan() && want.is_nan(), "√{x:e}: {got:e}, want {want:e}");
+            if ((x.to_bits() >> 32) as u32).wrapping_sub(NEWTON_SQRT_MIN_HIGH)
+                < NEWTON_SQRT_MAX_HIGH - NEWTON_SQRT_MIN_HIGH
+            {
+                for (start, count) in
+                    [(f64::from_bits(want.to_bits() + 1), &mut below), (f64::from_bits(want.to_bits() - 1), &mut above)]
+                {
+                    assert_eq!(nearest_root(x, start).to_bits(), want.to_bits(), "√{x:e} from {start:e}");
+                    *count += 1;
+                }
+                assert_eq!(nearest_root(x, want).to_bits(), want.to_bits(), "√{x:e} from itself");
+            }
         }
+        assert!(above > 400_000 && below > 400_000, "{above} {below}");
     }
 
     /// The high-word test of the two thresholds decides exactly as the plain comparison of
