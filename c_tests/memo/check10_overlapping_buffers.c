@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "../common/update_inputs.h"
+#include "wiring.h"
 #include "sunsafepoint.h"
 
 static int through_nav = 0;
@@ -115,11 +116,10 @@ int main(int argc, char **argv) {
     };
     int failures = 0;
     size_t i;
-    if (argc != 2 || (strcmp(argv[1], "imu") != 0 && strcmp(argv[1], "nav") != 0)) {
-        fprintf(stderr, "usage: check10_overlapping_buffers imu|nav\n");
+    through_nav = wiring_of(argc == 2 ? argv[1] : NULL);
+    if (through_nav < 0) {
         return 1;
     }
-    through_nav = strcmp(argv[1], "nav") == 0;
     for (i = 0; i < sizeof layouts / sizeof layouts[0]; i++) {
         failures += run(layouts[i]);
     }

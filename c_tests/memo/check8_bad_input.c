@@ -17,6 +17,7 @@
 
 #include "../common/expect.h"
 #include "../common/update_inputs.h"
+#include "wiring.h"
 #include "sunsafepoint.h"
 
 static int failures = 0;
@@ -113,11 +114,10 @@ int main(int argc, char **argv) {
     AttGuidMsgPayload out, out_before;
     int32_t status;
 
-    if (argc != 2 || (strcmp(argv[1], "imu") != 0 && strcmp(argv[1], "nav") != 0)) {
-        fprintf(stderr, "usage: check8_bad_input imu|nav\n");
+    through_nav = wiring_of(argc == 2 ? argv[1] : NULL);
+    if (through_nav < 0) {
         return 1;
     }
-    through_nav = strcmp(argv[1], "nav") == 0;
 
     /* NULL pointers. */
     EXPECT(SunSafePoint_reset(NULL, 0) == SUNSAFEPOINT_STATUS_NULL_POINTER, "reset(NULL)");

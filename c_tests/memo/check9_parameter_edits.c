@@ -14,6 +14,7 @@
 
 #include "../common/expect.h"
 #include "../common/update_inputs.h"
+#include "wiring.h"
 #include "sunsafepoint.h"
 
 static int failures = 0;
@@ -27,11 +28,10 @@ int main(int argc, char **argv) {
     AttGuidMsgPayload out, before;
     int32_t status;
 
-    if (argc != 2 || (strcmp(argv[1], "imu") != 0 && strcmp(argv[1], "nav") != 0)) {
-        fprintf(stderr, "usage: check9_parameter_edits imu|nav\n");
+    through_nav = wiring_of(argc == 2 ? argv[1] : NULL);
+    if (through_nav < 0) {
         return 1;
     }
-    through_nav = strcmp(argv[1], "nav") == 0;
 
     memset(&config, 0, sizeof config);
     config.sHatBdyCmd[2] = 1.0;

@@ -11,6 +11,7 @@
 
 #include "../../benches/c/memo_transcription.h"
 #include "../common/update_inputs.h"
+#include "wiring.h"
 #include "sunsafepoint.h"
 
 #define TOLERANCE 1e-12 /* memo Table 2, absolute per component */
@@ -96,12 +97,12 @@ static int expect_vector(const char *name, const double got[3], const double wan
 static int run_check(const char *wiring, SunSafePointConfig *config, const double s[3], const double omega_BN_B[3],
                      const AttGuidMsgPayload *want) {
     AttGuidMsgPayload got, memo = memo_expected(config, s, omega_BN_B);
+    const int through_nav = wiring_of(wiring);
     int32_t status;
     int failures = 0;
     memset(&got, 0, sizeof got);
 
-    if (strcmp(wiring, "imu") != 0 && strcmp(wiring, "nav") != 0) {
-        fprintf(stderr, "usage: <check> imu|nav\n");
+    if (through_nav < 0) {
         return 1;
     }
     status = SunSafePoint_reset(config, 0);
@@ -109,7 +110,7 @@ static int run_check(const char *wiring, SunSafePointConfig *config, const doubl
         fprintf(stderr, "FAIL reset returned %d\n", (int)status);
         return 1;
     }
-    status = update_from(config, strcmp(wiring, "nav") == 0, s, omega_BN_B, &got);
+    status = update_from(config, through_nav, s, omega_BN_B, &got);
     if (status != SUNSAFEPOINT_STATUS_OK) {
         fprintf(stderr, "FAIL update returned %d\n", (int)status);
         return 1;
