@@ -4,7 +4,8 @@
 # .venv) and runs, cheapest first:
 #
 #   lint      cargo fmt --check, clippy and rustdoc (warnings are errors), cppcheck + MISRA C:2012
-#   rust      cargo test: the core, the C ABI from Rust, the header drift check, the main job
+#   rust      cargo test: the core, the C ABI from Rust, the header drift check, the main job;
+#             the Rust crate as packaged: its files, its own tests unpacked, its rust-version
 #   c         the CMake build (libraries, FMUs) and CTest, then the C tests under ASan + UBSan
 #   cross     five other processors under QEMU, bit-identical to x86-64 (tests/cross/run.sh)
 #   windows   Windows x86-64 under Wine (tests/windows/run.sh)
@@ -90,6 +91,8 @@ stage_lint() {
 stage_rust() {
     step "rust: cargo test"
     cargo test --locked --workspace
+    step "rust: the crate as packaged, built and tested on its own; its rust-version (tests/package/check.sh)"
+    bash tests/package/check.sh
 }
 
 stage_c() {
