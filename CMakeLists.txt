@@ -1,9 +1,11 @@
 cmake_minimum_required(VERSION 3.21)
 
-# The version has one source: Cargo.toml.
-file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml" _sunsafepoint_version_line
-     REGEX "^version = \"[0-9]+\\.[0-9]+\\.[0-9]+\"" LIMIT_COUNT 1)
-string(REGEX REPLACE "^version = \"([0-9.]+)\"" "\\1" _sunsafepoint_version "${_sunsafepoint_version_line}")
+# The version has one source: the C libraries' version, [workspace.package] in Cargo.toml
+# (the Rust crate's own version, in [package], is another).
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml" _sunsafepoint_manifest)
+string(REGEX MATCH "\\[workspace\\.package\\][ \t\r\n]+version = \"([0-9]+\\.[0-9]+\\.[0-9]+)\""
+       _sunsafepoint_version_line "${_sunsafepoint_manifest}")
+set(_sunsafepoint_version "${CMAKE_MATCH_1}")
 
 project(sunsafepoint VERSION ${_sunsafepoint_version} LANGUAGES C)
 

@@ -9,6 +9,7 @@ import importlib.metadata
 import math
 import re
 import subprocess
+import tomllib
 
 import pytest
 from Basilisk.architecture import bskLogging, messaging
@@ -92,7 +93,7 @@ def test_the_wheel_carries_one_shared_library_that_needs_no_other():
 def sunSafePoint_version():
     from bindings import ROOT
 
-    return re.search(r'(?m)^version = "([0-9.]+)"', (ROOT / "Cargo.toml").read_text()).group(1)
+    return tomllib.loads((ROOT / "Cargo.toml").read_text())["workspace"]["package"]["version"]
 
 
 def test_attributes_and_messages_are_basilisks():
