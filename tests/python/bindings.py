@@ -6,10 +6,14 @@ them out as the C compiler does; test_bindings.py checks them against the header
 
 import ctypes
 import re
+import tomllib
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 HEADER = ROOT / "include" / "sunsafepoint.h"
+# The C libraries' version (the header's, the FMUs', the extension's): [workspace.package] in
+# Cargo.toml; the Rust crate's own version, in [package], is another.
+C_LIBRARY_VERSION = tomllib.loads((ROOT / "Cargo.toml").read_text())["workspace"]["package"]["version"]
 LIBRARY = ROOT / "target" / "release" / "libsunsafepoint.so"
 
 Vec3 = ctypes.c_double * 3

@@ -9,14 +9,13 @@ import importlib.metadata
 import math
 import re
 import subprocess
-import tomllib
 
 import pytest
 from Basilisk.architecture import bskLogging, messaging
 from Basilisk.fswAlgorithms import sunSafePoint as basilisk_sunSafePoint
 from Basilisk.utilities import SimulationBaseClass, macros
 
-from bindings import STATUS_OK
+from bindings import C_LIBRARY_VERSION, STATUS_OK
 from test_basilisk_unit_cases import CASES, NOMINAL, OMEGA_BN_B, TOLERANCE, minus
 
 from sunsafepoint_bsk import sunSafePoint
@@ -84,16 +83,10 @@ def test_the_wheel_carries_one_shared_library_that_needs_no_other():
     files = importlib.metadata.files("sunsafepoint-bsk")
     shared = [f for f in files if re.search(r"\.so(\.|$)", f.name)]
     assert [f.name.split(".")[0] for f in shared] == ["_sunSafePoint"], shared
-    assert importlib.metadata.version("sunsafepoint-bsk") == sunSafePoint_version()
+    assert importlib.metadata.version("sunsafepoint-bsk") == C_LIBRARY_VERSION
     dynamic = subprocess.run(["readelf", "-d", str(shared[0].locate())], check=True, capture_output=True, text=True)
     needed = re.findall(r"\(NEEDED\)\s+Shared library: \[(.*)\]", dynamic.stdout)
     assert needed and not [n for n in needed if "sunsafepoint" in n or "Basilisk" in n], needed
-
-
-def sunSafePoint_version():
-    from bindings import ROOT
-
-    return tomllib.loads((ROOT / "Cargo.toml").read_text())["workspace"]["package"]["version"]
 
 
 def test_attributes_and_messages_are_basilisks():

@@ -28,10 +28,9 @@ from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFr
                        fmi2ValueReference)
 from fmpy.validation import validate_fmu
 
-from bindings import CONSTANTS, ROOT, Library
+from bindings import C_LIBRARY_VERSION, CONSTANTS, ROOT, Library
 
 BUILD_DIR = Path(os.environ.get("SUNSAFEPOINT_FMU_BUILD_DIR", ROOT / "build" / "fmu"))
-CARGO_VERSION = re.search(r'^version = "([0-9.]+)"', (ROOT / "Cargo.toml").read_text(), re.M)[1]
 
 FMI_OK, FMI_WARNING, FMI_DISCARD, FMI_ERROR = 0, 1, 2, 3
 STATUS_NONFINITE_SUN_VECTOR = CONSTANTS["SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR"]
@@ -249,7 +248,7 @@ def test_model_description_is_valid_and_complete(fmu_file, model):
     assert validate_fmu(str(fmu_file)) == []
     assert model.fmiVersion == "2.0" and model.modelExchange is None
     assert model.variableNamingConvention == "structured"
-    assert model.version == CARGO_VERSION
+    assert model.version == C_LIBRARY_VERSION
     cs = model.coSimulation
     assert cs.modelIdentifier == "sunsafepoint"
     assert (cs.canGetAndSetFMUstate, cs.canSerializeFMUstate, cs.providesDirectionalDerivative) == (True, True, False)
@@ -794,7 +793,7 @@ def test_fmi3_fmu_is_valid_needs_only_libc_and_exports_only_fmi3(fmu3_file, unzi
     exported = sorted(line.split()[2] for line in symbols if len(line.split()) == 3)
     assert exported == sorted(name for name in dir(_FMU3) if name.startswith("fmi3"))
     assert validate_fmu(str(fmu3_file)) == []
-    assert model3.fmiVersion == "3.0" and model3.version == CARGO_VERSION
+    assert model3.fmiVersion == "3.0" and model3.version == C_LIBRARY_VERSION
     assert model3.variableNamingConvention == "structured"
     cs = model3.coSimulation
     assert (cs.canGetAndSetFMUstate, cs.canSerializeFMUstate, cs.hasEventMode) == (True, True, False)
