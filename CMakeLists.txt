@@ -1,49 +1,229 @@
 cmake_minimum_required(VERSION 3.21)
 
-# The version has one source: Cargo.toml.
-file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml" _sunsafepoint_version_line
-     REGEX "^version = \"[0-9]+\\.[0-9]+\\.[0-9]+\"" LIMIT_COUNT 1)
-string(REGEX REPLACE "^version = \"([0-9.]+)\"" "\\1" _sunsafepoint_version "${_sunsafepoint_version_line}")
+# A second add_subdirectory of the library in one build (two applications of one mission
+# that each take it) reuses the first one's targets.
+if(TARGET sunsafepoint::static)
+  message(STATUS "sunsafepoint: already part of this build; reusing its targets")
+  return()
+endif()
+
+# The version has one source: the root Cargo.toml's [workspace.package] table.
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml" _sunsafepoint_manifest)
+if(NOT _sunsafepoint_manifest MATCHES "\n\\[workspace\\.package\\][^[]*\nversion = \"([0-9]+\\.[0-9]+\\.[0-9]+)\"")
+  message(FATAL_ERROR "no version = \"MAJOR.MINOR.PATCH\" in Cargo.toml's [workspace.package]")
+endif()
+set(_sunsafepoint_version "${CMAKE_MATCH_1}")
+unset(_sunsafepoint_manifest)
 
 project(sunsafepoint VERSION ${_sunsafepoint_version} LANGUAGES C)
 
+include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/SunsafepointRustTarget.cmake")
+
 # Cargo builds the library; CMake imports what it leaves. No Corrosion: it is fetched at
 # configure time.
+sunsafepoint_setting(SUNSAFEPOINT_CARGO FILEPATH "The cargo that builds the sunsafepoint library (its rustc is the one beside it)")
 find_program(SUNSAFEPOINT_CARGO cargo REQUIRED)
-# Cargo's target directory; the test command points every build at one, so that the
+get_filename_component(_sunsafepoint_cargo_dir "${SUNSAFEPOINT_CARGO}" DIRECTORY)
+set(SUNSAFEPOINT_RUSTC "${_sunsafepoint_cargo_dir}/rustc${CMAKE_HOST_EXECUTABLE_SUFFIX}")
+if(NOT EXISTS "${SUNSAFEPOINT_RUSTC}")
+  message(FATAL_ERROR "sunsafepoint: no rustc beside ${SUNSAFEPOINT_CARGO} (SUNSAFEPOINT_CARGO)")
+endif()
+execute_process(COMMAND "${SUNSAFEPOINT_CARGO}" --version OUTPUT_VARIABLE _sunsafepoint_cargo_version
+                OUTPUT_STRIP_TRAILING_WHITESPACE)
+execute_process(COMMAND "${SUNSAFEPOINT_RUSTC}" -vV OUTPUT_VARIABLE _sunsafepoint_rustc_info)
+string(REGEX MATCH "^[^\n]*" _sunsafepoint_rustc_version "${_sunsafepoint_rustc_info}")
+string(REGEX MATCH "\nhost: ([^\n]*)" _ "${_sunsafepoint_rustc_info}")
+set(_sunsafepoint_rustc_host "${CMAKE_MATCH_1}")
+message(STATUS "sunsafepoint: cargo ${SUNSAFEPOINT_CARGO} (${_sunsafepoint_cargo_version})")
+message(STATUS "sunsafepoint: rustc ${SUNSAFEPOINT_RUSTC} (${_sunsafepoint_rustc_version})")
+
+# The Rust target: the host's in a native build (no --target), else the one the C compiler's
+# ABI calls for.
+sunsafepoint_setting(SUNSAFEPOINT_RUST_TARGET STRING "Rust target triple of a cross build (empty: derived from the C compiler)" "")
+sunsafepoint_setting(SUNSAFEPOINT_RUSTFLAGS STRING "Codegen flags for SUNSAFEPOINT_RUST_TARGET (empty: derived with it)" "")
+set(_sunsafepoint_cargo_env "")
+set(_sunsafepoint_cargo_target_args "")
+set(_sunsafepoint_build_std FALSE)
+if(CMAKE_CROSSCOMPILING OR SUNSAFEPOINT_RUST_TARGET)
+  sunsafepoint_compiler_macros(_sunsafepoint_macros _sunsafepoint_compiler_command)
+  sunsafepoint_c_abi(_sunsafepoint_c "${_sunsafepoint_macros}")
+  if(SUNSAFEPOINT_RUST_TARGET)
+    set(SUNSAFEPOINT_TRIPLE "${SUNSAFEPOINT_RUST_TARGET}")
+    set(_sunsafepoint_triple_why "given (SUNSAFEPOINT_RUST_TARGET)")
+  else()
+    sunsafepoint_rust_triple(SUNSAFEPOINT_TRIPLE "${_sunsafepoint_c_ARCH}" "${_sunsafepoint_c_FLOAT}" "${CMAKE_SYSTEM_NAME}")
+    if(NOT SUNSAFEPOINT_TRIPLE)
+      message(FATAL_ERROR "sunsafepoint: cannot tell the Rust target for this C compiler "
+        "(${_sunsafepoint_compiler_command}: ${_sunsafepoint_c_WHY}; CMAKE_SYSTEM_NAME "
+        "${CMAKE_SYSTEM_NAME}). Name it with -DSUNSAFEPOINT_RUST_TARGET=<triple> or the "
+        "environment variable SUNSAFEPOINT_RUST_TARGET (and SUNSAFEPOINT_RUSTFLAGS for "
+        "codegen flags such as -C target-cpu=...).")
+    endif()
+    set(_sunsafepoint_triple_why "derived from ${_sunsafepoint_c_WHY}; CMAKE_SYSTEM_NAME ${CMAKE_SYSTEM_NAME}")
+  endif()
+  if(SUNSAFEPOINT_RUSTFLAGS)
+    separate_arguments(_sunsafepoint_rustflags NATIVE_COMMAND "${SUNSAFEPOINT_RUSTFLAGS}")
+    set(_sunsafepoint_rustflags_why "given (SUNSAFEPOINT_RUSTFLAGS)")
+  elseif(SUNSAFEPOINT_RUST_TARGET)
+    set(_sunsafepoint_rustflags "")
+    set(_sunsafepoint_rustflags_why "none given (SUNSAFEPOINT_RUSTFLAGS)")
+  else()
+    set(_sunsafepoint_rustflags ${_sunsafepoint_c_RUSTFLAGS})
+    set(_sunsafepoint_rustflags_why "derived with the target")
+  endif()
+  sunsafepoint_check_rust_target("${SUNSAFEPOINT_RUSTC}" "${SUNSAFEPOINT_TRIPLE}" _sunsafepoint_c
+    "${_sunsafepoint_compiler_command}")
+  message(STATUS "sunsafepoint: C compiler: ${_sunsafepoint_compiler_command}")
+  message(STATUS "sunsafepoint: Rust target ${SUNSAFEPOINT_TRIPLE}, ${_sunsafepoint_triple_why}")
+  list(JOIN _sunsafepoint_rustflags " " _sunsafepoint_rustflags_text)
+  if(NOT _sunsafepoint_rustflags_text)
+    set(_sunsafepoint_rustflags_text "(none)")
+  endif()
+  message(STATUS "sunsafepoint: Rust flags ${_sunsafepoint_rustflags_text}, ${_sunsafepoint_rustflags_why}")
+  sunsafepoint_core_source(_sunsafepoint_build_std _sunsafepoint_core_why "${SUNSAFEPOINT_RUSTC}" "${SUNSAFEPOINT_TRIPLE}")
+  message(STATUS "sunsafepoint: core for ${SUNSAFEPOINT_TRIPLE}: ${_sunsafepoint_core_why}")
+
+  # Cargo's per-target settings; RUSTFLAGS in the environment would override them.
+  string(TOUPPER "${SUNSAFEPOINT_TRIPLE}" _sunsafepoint_triple_var)
+  string(REGEX REPLACE "[-.]" "_" _sunsafepoint_triple_var "${_sunsafepoint_triple_var}")
+  list(APPEND _sunsafepoint_cargo_env --unset=RUSTFLAGS --unset=CARGO_ENCODED_RUSTFLAGS)
+  if(_sunsafepoint_rustflags)
+    list(JOIN _sunsafepoint_rustflags " " _sunsafepoint_joined)
+    list(APPEND _sunsafepoint_cargo_env "CARGO_TARGET_${_sunsafepoint_triple_var}_RUSTFLAGS=${_sunsafepoint_joined}")
+  endif()
+  list(APPEND _sunsafepoint_cargo_target_args --target "${SUNSAFEPOINT_TRIPLE}")
+  if(_sunsafepoint_build_std)
+    list(APPEND _sunsafepoint_cargo_env RUSTC_BOOTSTRAP=1)
+    list(APPEND _sunsafepoint_cargo_target_args -Zbuild-std=core)
+  endif()
+  set(_sunsafepoint_linker_var "CARGO_TARGET_${_sunsafepoint_triple_var}_LINKER")
+else()
+  set(SUNSAFEPOINT_TRIPLE "${_sunsafepoint_rustc_host}")
+  message(STATUS "sunsafepoint: Rust target: the host's, ${SUNSAFEPOINT_TRIPLE}")
+endif()
+list(APPEND _sunsafepoint_cargo_env "RUSTC=${SUNSAFEPOINT_RUSTC}")
+
+# How the core takes square roots and exact products (build.rs): the processor's instructions
+# where the target has them and the compiler lets `core` reach them (auto), always (on: the
+# build then runs the compiler with RUSTC_BOOTSTRAP=1), or never (off). Every choice gives the
+# same bits; only instruction counts differ.
+sunsafepoint_setting(SUNSAFEPOINT_HARDWARE_MATH STRING "Hardware square root and FMA in the library: auto, on or off" auto)
+set_property(CACHE SUNSAFEPOINT_HARDWARE_MATH PROPERTY STRINGS auto on off)
+if(NOT SUNSAFEPOINT_HARDWARE_MATH MATCHES "^(auto|on|off)$")
+  message(FATAL_ERROR "SUNSAFEPOINT_HARDWARE_MATH is '${SUNSAFEPOINT_HARDWARE_MATH}'; want auto, on or off")
+endif()
+list(APPEND _sunsafepoint_cargo_env "SUNSAFEPOINT_HARDWARE_MATH=${SUNSAFEPOINT_HARDWARE_MATH}")
+if(SUNSAFEPOINT_HARDWARE_MATH STREQUAL "on")
+  list(APPEND _sunsafepoint_cargo_env RUSTC_BOOTSTRAP=1)
+  set(_sunsafepoint_math_why "the processor's instructions wherever the target has them (RUSTC_BOOTSTRAP=1)")
+elseif(SUNSAFEPOINT_HARDWARE_MATH STREQUAL "off")
+  set(_sunsafepoint_math_why "the libm crate's square root and Dekker's product, never the instructions")
+elseif(_sunsafepoint_build_std OR "$ENV{RUSTC_BOOTSTRAP}" STREQUAL "1" OR _sunsafepoint_rustc_version MATCHES "nightly")
+  set(_sunsafepoint_math_why "the processor's instructions where the target has them (this compiler reaches core::f64::math)")
+else()
+  set(_sunsafepoint_math_why "the processor's instructions where the target has them, if the compiler reaches core::f64::math (a stable one without RUSTC_BOOTSTRAP does not)")
+endif()
+message(STATUS "sunsafepoint: hardware square root/FMA: ${SUNSAFEPOINT_HARDWARE_MATH} (SUNSAFEPOINT_HARDWARE_MATH): "
+  "${_sunsafepoint_math_why}; `cargo build -vv` shows build.rs's choice")
+
+# Cargo's target directory; the test command points every native build at one, so that the
 # release library is built once.
 set(SUNSAFEPOINT_CARGO_TARGET_DIR "${CMAKE_CURRENT_BINARY_DIR}/cargo" CACHE PATH
     "Cargo target directory the sunsafepoint library is built in")
-set(SUNSAFEPOINT_STATIC_LIB "${SUNSAFEPOINT_CARGO_TARGET_DIR}/release/libsunsafepoint.a")
-set(_sunsafepoint_cargo_shared_lib "${SUNSAFEPOINT_CARGO_TARGET_DIR}/release/libsunsafepoint.so")
-# The shared library under its versioned name, next to the links the loader and the linker
-# look for: libsunsafepoint.so -> libsunsafepoint.so.MAJOR (the SONAME build.rs sets) ->
-# libsunsafepoint.so.MAJOR.MINOR.PATCH.
+set(SUNSAFEPOINT_CARGO_PROFILE release CACHE STRING "Cargo profile the sunsafepoint library is built with")
+if(SUNSAFEPOINT_CARGO_PROFILE STREQUAL "dev")
+  set(_sunsafepoint_profile_dir debug)
+else()
+  set(_sunsafepoint_profile_dir "${SUNSAFEPOINT_CARGO_PROFILE}")
+endif()
+if(_sunsafepoint_cargo_target_args)
+  set(_sunsafepoint_artefacts "${SUNSAFEPOINT_CARGO_TARGET_DIR}/${SUNSAFEPOINT_TRIPLE}/${_sunsafepoint_profile_dir}")
+else()
+  set(_sunsafepoint_artefacts "${SUNSAFEPOINT_CARGO_TARGET_DIR}/${_sunsafepoint_profile_dir}")
+endif()
+
+# What the target's linker calls the libraries. Bare metal has no shared library: cargo then
+# builds the static one only.
+set(SUNSAFEPOINT_STATIC_NAME libsunsafepoint.a)
+set(SUNSAFEPOINT_SHARED_KIND elf)
+set(SUNSAFEPOINT_SONAME "")
+set(SUNSAFEPOINT_IMPLIB "")
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic" OR SUNSAFEPOINT_TRIPLE MATCHES "-none(-|$)")
+  set(SUNSAFEPOINT_SHARED_KIND none)
+elseif(SUNSAFEPOINT_TRIPLE MATCHES "-windows-gnu")
+  set(SUNSAFEPOINT_SHARED_KIND windows)
+  set(_sunsafepoint_shared_name sunsafepoint.dll)
+  set(_sunsafepoint_implib_name libsunsafepoint.dll.a)
+elseif(SUNSAFEPOINT_TRIPLE MATCHES "-windows-msvc")
+  set(SUNSAFEPOINT_SHARED_KIND windows)
+  set(SUNSAFEPOINT_STATIC_NAME sunsafepoint.lib)
+  set(_sunsafepoint_shared_name sunsafepoint.dll)
+  set(_sunsafepoint_implib_name sunsafepoint.dll.lib)
+elseif(SUNSAFEPOINT_TRIPLE MATCHES "-apple-")
+  set(SUNSAFEPOINT_SHARED_KIND apple)
+  set(_sunsafepoint_shared_name libsunsafepoint.dylib)
+endif()
+set(SUNSAFEPOINT_STATIC_LIB "${_sunsafepoint_artefacts}/${SUNSAFEPOINT_STATIC_NAME}")
 set(SUNSAFEPOINT_LIB_DIR "${CMAKE_CURRENT_BINARY_DIR}/lib")
-set(SUNSAFEPOINT_SONAME "libsunsafepoint.so.${PROJECT_VERSION_MAJOR}")
-set(SUNSAFEPOINT_SHARED_LIB "${SUNSAFEPOINT_LIB_DIR}/libsunsafepoint.so.${PROJECT_VERSION}")
+set(_sunsafepoint_shared_steps "")
+if(SUNSAFEPOINT_SHARED_KIND STREQUAL "elf")
+  # The shared library under its versioned name, next to the links the loader and the linker
+  # look for: libsunsafepoint.so -> libsunsafepoint.so.MAJOR (the SONAME capi/build.rs sets)
+  # -> libsunsafepoint.so.MAJOR.MINOR.PATCH.
+  set(SUNSAFEPOINT_SONAME "libsunsafepoint.so.${PROJECT_VERSION_MAJOR}")
+  set(SUNSAFEPOINT_SHARED_LIB "${SUNSAFEPOINT_LIB_DIR}/libsunsafepoint.so.${PROJECT_VERSION}")
+  set(_sunsafepoint_shared_steps
+    COMMAND "${CMAKE_COMMAND}" -E make_directory "${SUNSAFEPOINT_LIB_DIR}"
+    COMMAND "${CMAKE_COMMAND}" -E copy_if_different "${_sunsafepoint_artefacts}/libsunsafepoint.so" "${SUNSAFEPOINT_SHARED_LIB}"
+    COMMAND "${CMAKE_COMMAND}" -E create_symlink "libsunsafepoint.so.${PROJECT_VERSION}"
+            "${SUNSAFEPOINT_LIB_DIR}/${SUNSAFEPOINT_SONAME}"
+    COMMAND "${CMAKE_COMMAND}" -E create_symlink "${SUNSAFEPOINT_SONAME}" "${SUNSAFEPOINT_LIB_DIR}/libsunsafepoint.so")
+  set(_sunsafepoint_shared_files "${SUNSAFEPOINT_SHARED_LIB}" "${SUNSAFEPOINT_LIB_DIR}/${SUNSAFEPOINT_SONAME}"
+      "${SUNSAFEPOINT_LIB_DIR}/libsunsafepoint.so")
+elseif(SUNSAFEPOINT_SHARED_KIND STREQUAL "none")
+  set(SUNSAFEPOINT_SHARED_LIB "")
+else()
+  set(SUNSAFEPOINT_SHARED_LIB "${_sunsafepoint_artefacts}/${_sunsafepoint_shared_name}")
+  set(_sunsafepoint_shared_files "${SUNSAFEPOINT_SHARED_LIB}")
+  if(_sunsafepoint_implib_name)
+    set(SUNSAFEPOINT_IMPLIB "${_sunsafepoint_artefacts}/${_sunsafepoint_implib_name}")
+  endif()
+endif()
+if(SUNSAFEPOINT_SHARED_LIB)
+  message(STATUS "sunsafepoint: libraries ${SUNSAFEPOINT_STATIC_LIB}, ${SUNSAFEPOINT_SHARED_LIB}")
+  # A cross build's shared library is linked by the toolchain's C compiler.
+  if(_sunsafepoint_linker_var)
+    list(APPEND _sunsafepoint_cargo_env "${_sunsafepoint_linker_var}=${CMAKE_C_COMPILER}")
+  endif()
+  set(_sunsafepoint_cargo_command build)
+else()
+  message(STATUS "sunsafepoint: library ${SUNSAFEPOINT_STATIC_LIB} (static only: no shared libraries on bare metal)")
+  set(_sunsafepoint_cargo_command rustc --lib --crate-type staticlib)
+endif()
+
 set(SUNSAFEPOINT_INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/include")
 file(GLOB_RECURSE _sunsafepoint_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.rs"
      "${CMAKE_CURRENT_SOURCE_DIR}/capi/src/*.rs" "${CMAKE_CURRENT_SOURCE_DIR}/capi/ffi/src/*.rs"
      "${CMAKE_CURRENT_SOURCE_DIR}/capi/runtime/src/*.rs")
 
 add_custom_command(
-  OUTPUT "${SUNSAFEPOINT_STATIC_LIB}" "${SUNSAFEPOINT_SHARED_LIB}"
-  COMMAND "${SUNSAFEPOINT_CARGO}" build --release --locked --package sunsafepoint-capi
+  OUTPUT "${SUNSAFEPOINT_STATIC_LIB}" ${_sunsafepoint_shared_files} ${SUNSAFEPOINT_IMPLIB}
+  COMMAND "${CMAKE_COMMAND}" -E env ${_sunsafepoint_cargo_env}
+          "${SUNSAFEPOINT_CARGO}" ${_sunsafepoint_cargo_command} --profile "${SUNSAFEPOINT_CARGO_PROFILE}"
+          --locked --package sunsafepoint-capi ${_sunsafepoint_cargo_target_args}
           --manifest-path "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml"
           --target-dir "${SUNSAFEPOINT_CARGO_TARGET_DIR}"
-  COMMAND "${CMAKE_COMMAND}" -E make_directory "${SUNSAFEPOINT_LIB_DIR}"
-  COMMAND "${CMAKE_COMMAND}" -E copy_if_different "${_sunsafepoint_cargo_shared_lib}" "${SUNSAFEPOINT_SHARED_LIB}"
-  COMMAND "${CMAKE_COMMAND}" -E create_symlink "libsunsafepoint.so.${PROJECT_VERSION}"
-          "${SUNSAFEPOINT_LIB_DIR}/${SUNSAFEPOINT_SONAME}"
-  COMMAND "${CMAKE_COMMAND}" -E create_symlink "${SUNSAFEPOINT_SONAME}" "${SUNSAFEPOINT_LIB_DIR}/libsunsafepoint.so"
+  ${_sunsafepoint_shared_steps}
   DEPENDS ${_sunsafepoint_sources} "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.lock"
+          "${CMAKE_CURRENT_SOURCE_DIR}/build.rs"
           "${CMAKE_CURRENT_SOURCE_DIR}/capi/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/capi/build.rs"
-          "${CMAKE_CURRENT_SOURCE_DIR}/capi/ffi/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/capi/runtime/Cargo.toml"
-  COMMENT "Building the sunsafepoint Rust library with cargo"
+          "${CMAKE_CURRENT_SOURCE_DIR}/capi/ffi/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/capi/ffi/build.rs"
+          "${CMAKE_CURRENT_SOURCE_DIR}/capi/runtime/Cargo.toml"
+  COMMENT "Building the sunsafepoint Rust library for ${SUNSAFEPOINT_TRIPLE} with cargo"
+  VERBATIM
   USES_TERMINAL)
 add_custom_target(sunsafepoint_cargo_build ALL
-  DEPENDS "${SUNSAFEPOINT_STATIC_LIB}" "${SUNSAFEPOINT_SHARED_LIB}")
+  DEPENDS "${SUNSAFEPOINT_STATIC_LIB}" ${_sunsafepoint_shared_files})
 
 # The static library needs no system library: it is no_std (capi/), brings its own math and
 # calls only the memory routines (memcpy, memset, ...) that every C runtime has.
@@ -53,16 +233,23 @@ set_target_properties(sunsafepoint::static PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES "${SUNSAFEPOINT_INCLUDE_DIR}")
 add_dependencies(sunsafepoint::static sunsafepoint_cargo_build)
 
-add_library(sunsafepoint::shared SHARED IMPORTED GLOBAL)
-set_target_properties(sunsafepoint::shared PROPERTIES
-  IMPORTED_LOCATION "${SUNSAFEPOINT_SHARED_LIB}"
-  IMPORTED_SONAME "${SUNSAFEPOINT_SONAME}"
-  INTERFACE_INCLUDE_DIRECTORIES "${SUNSAFEPOINT_INCLUDE_DIR}")
-add_dependencies(sunsafepoint::shared sunsafepoint_cargo_build)
+if(SUNSAFEPOINT_SHARED_LIB)
+  add_library(sunsafepoint::shared SHARED IMPORTED GLOBAL)
+  set_target_properties(sunsafepoint::shared PROPERTIES
+    IMPORTED_LOCATION "${SUNSAFEPOINT_SHARED_LIB}"
+    INTERFACE_INCLUDE_DIRECTORIES "${SUNSAFEPOINT_INCLUDE_DIR}")
+  if(SUNSAFEPOINT_SONAME)
+    set_target_properties(sunsafepoint::shared PROPERTIES IMPORTED_SONAME "${SUNSAFEPOINT_SONAME}")
+  endif()
+  if(SUNSAFEPOINT_IMPLIB)
+    set_target_properties(sunsafepoint::shared PROPERTIES IMPORTED_IMPLIB "${SUNSAFEPOINT_IMPLIB}")
+  endif()
+  add_dependencies(sunsafepoint::shared sunsafepoint_cargo_build)
+endif()
 
 add_library(sunsafepoint::sunsafepoint ALIAS sunsafepoint::static)
 
-# Installation: header, both libraries, a CMake package giving the targets above, and a
+# Installation: header, the libraries, a CMake package giving the targets above, and a
 # pkg-config file. On by default only when this is the top-level project.
 option(SUNSAFEPOINT_INSTALL "Install the sunsafepoint header, libraries and package files" ${PROJECT_IS_TOP_LEVEL})
 if(SUNSAFEPOINT_INSTALL)
@@ -71,19 +258,35 @@ if(SUNSAFEPOINT_INSTALL)
   set(SUNSAFEPOINT_CMAKE_PACKAGE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/sunsafepoint")
   install(FILES "${SUNSAFEPOINT_INCLUDE_DIR}/sunsafepoint.h" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
   install(FILES "${SUNSAFEPOINT_STATIC_LIB}" DESTINATION "${CMAKE_INSTALL_LIBDIR}")
-  install(FILES "${SUNSAFEPOINT_SHARED_LIB}" "${SUNSAFEPOINT_LIB_DIR}/${SUNSAFEPOINT_SONAME}"
-                "${SUNSAFEPOINT_LIB_DIR}/libsunsafepoint.so"
-          DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-          PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  set(_sunsafepoint_executable_permissions
+      PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  if(SUNSAFEPOINT_SHARED_KIND STREQUAL "windows")
+    install(FILES "${SUNSAFEPOINT_SHARED_LIB}" DESTINATION "${CMAKE_INSTALL_BINDIR}" ${_sunsafepoint_executable_permissions})
+    install(FILES "${SUNSAFEPOINT_IMPLIB}" DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+  elseif(SUNSAFEPOINT_SHARED_LIB)
+    install(FILES ${_sunsafepoint_shared_files} DESTINATION "${CMAKE_INSTALL_LIBDIR}" ${_sunsafepoint_executable_permissions})
+  endif()
 
+  # The package records the processor and ABI it was built for; its find_package compares
+  # them with the consumer's C compiler (cmake/SunsafepointRustTarget.cmake, installed beside).
+  if(NOT _sunsafepoint_macros)
+    sunsafepoint_compiler_macros(_sunsafepoint_macros _sunsafepoint_compiler_command)
+    sunsafepoint_c_abi(_sunsafepoint_c "${_sunsafepoint_macros}")
+  endif()
+  foreach(_field ARCH FLOAT ENDIAN POINTER RUSTFLAGS)
+    set(SUNSAFEPOINT_PACKAGE_${_field} "${_sunsafepoint_c_${_field}}")
+  endforeach()
+  get_filename_component(SUNSAFEPOINT_SHARED_NAME "${SUNSAFEPOINT_SHARED_LIB}" NAME)
+  get_filename_component(SUNSAFEPOINT_IMPLIB_NAME "${SUNSAFEPOINT_IMPLIB}" NAME)
   configure_package_config_file("${CMAKE_CURRENT_SOURCE_DIR}/cmake/sunsafepointConfig.cmake.in"
     "${CMAKE_CURRENT_BINARY_DIR}/sunsafepointConfig.cmake"
     INSTALL_DESTINATION "${SUNSAFEPOINT_CMAKE_PACKAGE_DIR}"
-    PATH_VARS CMAKE_INSTALL_INCLUDEDIR CMAKE_INSTALL_LIBDIR)
+    PATH_VARS CMAKE_INSTALL_INCLUDEDIR CMAKE_INSTALL_LIBDIR CMAKE_INSTALL_BINDIR)
   write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/sunsafepointConfigVersion.cmake"
     COMPATIBILITY SameMajorVersion)
   install(FILES "${CMAKE_CURRENT_BINARY_DIR}/sunsafepointConfig.cmake"
                 "${CMAKE_CURRENT_BINARY_DIR}/sunsafepointConfigVersion.cmake"
+                "${CMAKE_CURRENT_SOURCE_DIR}/cmake/SunsafepointRustTarget.cmake"
           DESTINATION "${SUNSAFEPOINT_CMAKE_PACKAGE_DIR}")
 
   # pkg-config: paths relative to the .pc file, so the prefix may move (`--prefix`). No
@@ -107,12 +310,18 @@ if(SUNSAFEPOINT_INSTALL)
 endif()
 
 if(PROJECT_IS_TOP_LEVEL)
-  # sunsafepoint.fmu (FMI 2.0 Co-Simulation); part of `all` only where FMPy's headers are found.
-  add_subdirectory(fmu)
+  # What runs on the build machine only (the FMUs, the installed package's consumers) is
+  # left out of a cross build.
+  if(NOT CMAKE_CROSSCOMPILING)
+    # sunsafepoint.fmu (FMI 2.0 Co-Simulation); part of `all` only where FMPy's headers are found.
+    add_subdirectory(fmu)
+  endif()
   include(CTest)
   if(BUILD_TESTING)
     add_subdirectory(c_tests)
-    add_subdirectory(tests/install)
+    if(NOT CMAKE_CROSSCOMPILING)
+      add_subdirectory(tests/install)
+    endif()
   endif()
   option(SUNSAFEPOINT_BUILD_BENCHMARKS "Build the C benchmark against Basilisk (benches/run_c_bench.sh)" OFF)
   if(SUNSAFEPOINT_BUILD_BENCHMARKS)

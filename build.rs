@@ -3,6 +3,10 @@
 // compiler lets `core` reach them (`core::f64::math`, unstable: a nightly compiler, or
 // RUSTC_BOOTSTRAP=1 as `-Zbuild-std` needs anyway), else the `libm` crate's sqrt and
 // Dekker's product. Every choice gives the same bits; only the instruction count differs.
+//
+// SUNSAFEPOINT_HARDWARE_MATH overrides the probe: `auto` (the default) as above, `on` (the
+// build fails unless the compiler accepts `core::f64::math`), `off` (never the
+// instructions). The choice is printed as the script's output: `cargo build -vv` shows it.
 use std::env;
 use std::process::Command;
 
@@ -12,6 +16,13 @@ fn main() {
     );
     println!("cargo::rerun-if-changed=build.rs");
     println!("cargo::rerun-if-env-changed=RUSTC_BOOTSTRAP");
+    println!("cargo::rerun-if-env-changed=SUNSAFEPOINT_HARDWARE_MATH");
+    let mode = env::var("SUNSAFEPOINT_HARDWARE_MATH").unwrap_or_default();
+    let mode = match mode.as_str() {
+        "" | "auto" => "auto",
+        "on" | "off" => mode.as_str(),
+        other => panic!("SUNSAFEPOINT_HARDWARE_MATH is '{other}'; want auto, on or off"),
+    };
     let arch = env::var("CARGO_CFG_TARGET_ARCH").unwrap_or_default();
     let features = env::var("CARGO_CFG_TARGET_FEATURE").unwrap_or_default();
     let has = |feature: &str| features.split(',').any(|f| f == feature);
@@ -34,10 +45,46 @@ fn main() {
     if hardware_double {
         println!("cargo::rustc-cfg=sunsafepoint_hardware_double");
     }
-    if !compiler_has_core_float_math() {
-        return;
+    let reachable = mode != "off" && compiler_has_core_float_math();
+    if mode == "on" && !reachable {
+        panic!(
+            "SUNSAFEPOINT_HARDWARE_MATH=on, but this compiler does not accept core::f64::math \
+             (#![feature(core_float_math)]): use a nightly compiler or set RUSTC_BOOTSTRAP=1"
+        );
     }
-    let (sqrt, fma) = match arch.as_str() {
+    let (sqrt, fma) = if reachable { hardware_sqrt_fma(&arch, &has, spe, arm_fpu) } else { (false, false) };
+    let (sqrt_source, fma_source) = match (sqrt, fma) {
+        (true, _) => {
+            ("the processor's instruction", if fma { "the processor's instruction" } else { "Dekker's product" })
+        }
+        (false, true) if fma_sqrt(&arch) => {
+            ("Newton's iteration on the fused multiply-add", "the processor's instruction")
+        }
+        (false, true) => ("the libm crate", "the processor's instruction"),
+        (false, false) => ("the libm crate", "Dekker's product"),
+    };
+    let why = match (mode, reachable) {
+        ("off", _) => "SUNSAFEPOINT_HARDWARE_MATH=off",
+        (_, true) => "core::f64::math reachable",
+        (_, false) => "core::f64::math not reachable (a stable compiler without RUSTC_BOOTSTRAP=1)",
+    };
+    println!("sunsafepoint: target {arch}, SUNSAFEPOINT_HARDWARE_MATH={mode}, {why}");
+    println!("sunsafepoint: square root: {sqrt_source}; exact product: {fma_source}");
+    if sqrt {
+        println!("cargo::rustc-cfg=sunsafepoint_hardware_sqrt");
+    }
+    if fma {
+        println!("cargo::rustc-cfg=sunsafepoint_hardware_fma");
+    }
+    if fma && !sqrt && fma_sqrt(&arch) {
+        println!("cargo::rustc-cfg=sunsafepoint_fma_sqrt");
+    }
+}
+
+/// The square root and the fused multiply-add the processor has, as `core::f64::math`
+/// reaches them.
+fn hardware_sqrt_fma(arch: &str, has: &dyn Fn(&str) -> bool, spe: bool, arm_fpu: bool) -> (bool, bool) {
+    match arch {
         // Double-precision VFP (vsqrt.f64); a fused multiply-add from VFPv4 on, which every
         // M-profile FPU with doubles has (FPv5: Cortex-M7, M55, M85).
         "arm" => (arm_fpu, arm_fpu && (has("vfp4") || has("fp-armv8") || has("mclass"))),
@@ -51,18 +98,14 @@ fn main() {
         // The libm crate already uses sqrtsd; vfmadd only where the build enables FMA.
         "x86" | "x86_64" => (false, has("fma")),
         _ => (false, false),
-    };
-    if sqrt {
-        println!("cargo::rustc-cfg=sunsafepoint_hardware_sqrt");
     }
-    if fma {
-        println!("cargo::rustc-cfg=sunsafepoint_hardware_fma");
-    }
-    // Where the square root would be software, Newton's iteration on the fused multiply-add
-    // is several times cheaper than the libm crate's integer one.
-    if fma && !sqrt && !matches!(arch.as_str(), "x86" | "x86_64" | "aarch64") {
-        println!("cargo::rustc-cfg=sunsafepoint_fma_sqrt");
-    }
+}
+
+/// Where the square root would be software but the fused multiply-add is there: Newton's
+/// iteration on it is several times cheaper than the libm crate's integer square root (x86
+/// and AArch64 have the instruction, which libm uses).
+fn fma_sqrt(arch: &str) -> bool {
+    !matches!(arch, "x86" | "x86_64" | "aarch64")
 }
 
 /// Whether this compiler accepts `#![feature(core_float_math)]` with the functions used.

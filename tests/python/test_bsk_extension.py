@@ -9,6 +9,7 @@ import importlib.metadata
 import math
 import re
 import subprocess
+import tomllib
 
 import pytest
 from Basilisk.architecture import bskLogging, messaging
@@ -90,9 +91,11 @@ def test_the_wheel_carries_one_shared_library_that_needs_no_other():
 
 
 def sunSafePoint_version():
+    """The release version: the root Cargo.toml's [workspace.package] version."""
     from bindings import ROOT
 
-    return re.search(r'(?m)^version = "([0-9.]+)"', (ROOT / "Cargo.toml").read_text()).group(1)
+    with open(ROOT / "Cargo.toml", "rb") as manifest:
+        return tomllib.load(manifest)["workspace"]["package"]["version"]
 
 
 def test_attributes_and_messages_are_basilisks():

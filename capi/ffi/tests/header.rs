@@ -5,13 +5,21 @@
 
 use std::path::Path;
 
+/// The release version, as Cargo read it: this crate's is the workspace's
+/// (`[workspace.package]` in the root Cargo.toml).
+fn release_version() -> (u32, u32, u32) {
+    let part = |s: &str| s.parse::<u32>().expect("numeric version component");
+    (
+        part(env!("CARGO_PKG_VERSION_MAJOR")),
+        part(env!("CARGO_PKG_VERSION_MINOR")),
+        part(env!("CARGO_PKG_VERSION_PATCH")),
+    )
+}
+
 /// The header's version block: `SUNSAFEPOINT_VERSION_MAJOR/MINOR/PATCH`, the combined
 /// `SUNSAFEPOINT_VERSION` (`MAJOR * 10000 + MINOR * 100 + PATCH`) and the string.
 fn version_macros() -> String {
-    let part = |s: &str| s.parse::<u32>().expect("numeric version component");
-    let major = part(env!("CARGO_PKG_VERSION_MAJOR"));
-    let minor = part(env!("CARGO_PKG_VERSION_MINOR"));
-    let patch = part(env!("CARGO_PKG_VERSION_PATCH"));
+    let (major, minor, patch) = release_version();
     let combined = major * 10_000 + minor * 100 + patch;
     [
         "",
@@ -55,22 +63,6 @@ fn checked_in_header_matches_cbindgen() {
     );
 }
 
-/// The `version = "..."` of the root Cargo.toml's `[workspace.package]` table, read from
-/// the file itself.
-fn cargo_toml_version(root: &Path) -> (u32, u32, u32) {
-    let manifest = std::fs::read_to_string(root.join("Cargo.toml")).expect("read Cargo.toml");
-    let package = manifest.split("\n[").find(|table| table.starts_with("workspace.package]"));
-    let line = package
-        .and_then(|table| table.lines().find(|line| line.starts_with("version = \"")))
-        .expect("[workspace.package] version in Cargo.toml");
-    let parts: Vec<u32> = line["version = \"".len()..line.len() - 1]
-        .split('.')
-        .map(|part| part.parse().expect("numeric version component"))
-        .collect();
-    assert_eq!(parts.len(), 3, "MAJOR.MINOR.PATCH in Cargo.toml, got {line}");
-    (parts[0], parts[1], parts[2])
-}
-
 /// The value of `#define NAME value` in the checked-in header.
 fn header_define(header: &str, name: &str) -> String {
     let prefix = format!("#define {name} ");
@@ -85,7 +77,7 @@ fn header_define(header: &str, name: &str) -> String {
 #[test]
 fn version_macros_and_function_agree_with_cargo_toml() {
     let root = &Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let (major, minor, patch) = cargo_toml_version(root);
+    let (major, minor, patch) = release_version();
     let header = std::fs::read_to_string(root.join("include/sunsafepoint.h")).expect("read header");
     assert_eq!(header_define(&header, "SUNSAFEPOINT_VERSION_MAJOR"), major.to_string());
     assert_eq!(header_define(&header, "SUNSAFEPOINT_VERSION_MINOR"), minor.to_string());

@@ -1,0 +1,390 @@
+# The Rust side of a CMake build: which cargo and rustc, which Rust target the C compiler's
+# ABI calls for, and where that target's `core` comes from.
+#
+# A cross build's toolchain file says nothing about Rust; the C compiler, run with the
+# toolchain's own flags, says what processor and ABI the image is built for (its predefined
+# macros). From those this module derives the Rust target triple and codegen flags, and it
+# refuses a given triple whose float ABI, pointer width or endianness contradicts them: such
+# objects would link and then compute garbage.
+#
+# Every setting can come from the cache or from the environment variable of the same name
+# (mission builds such as cFS forward no cache variables into a CPU's build):
+#   SUNSAFEPOINT_CARGO        the cargo to build with (default: the first `cargo` on PATH);
+#                             the rustc beside it is used too
+#   SUNSAFEPOINT_RUST_TARGET  the Rust target triple (default: derived when cross compiling)
+#   SUNSAFEPOINT_RUSTFLAGS    the codegen flags for that target (default: derived with it)
+#
+# This file is also installed with the CMake package: its find_package compares the
+# consumer's compiler with the ABI the library was built for (sunsafepoint_c_abi).
+
+# sunsafepoint_setting(NAME TYPE DOC [DEFAULT]): NAME from the cache, else from the
+# environment, else DEFAULT (when given); cached, so that `cmake -L` shows it.
+function(sunsafepoint_setting name type doc)
+  if(DEFINED CACHE{${name}} AND NOT "$CACHE{${name}}" STREQUAL "")
+    return()
+  endif()
+  if(DEFINED ENV{${name}} AND NOT "$ENV{${name}}" STREQUAL "")
+    set(${name} "$ENV{${name}}" CACHE ${type} "${doc}" FORCE)
+  elseif(ARGC GREATER 3)
+    set(${name} "${ARGV3}" CACHE ${type} "${doc}")
+  endif()
+endfunction()
+
+# sunsafepoint_compiler_macros(OUT COMMAND_OUT): the predefined macros of the project's C
+# compiler (else its C++ compiler) under the toolchain's flags, as `-dM -E` prints them, and
+# the command line run.
+function(sunsafepoint_compiler_macros out command_out)
+  if(CMAKE_C_COMPILER)
+    set(lang C)
+  elseif(CMAKE_CXX_COMPILER)
+    set(lang CXX)
+  else()
+    message(FATAL_ERROR "sunsafepoint needs a C or C++ compiler enabled to tell the target's ABI")
+  endif()
+  set(command "${CMAKE_${lang}_COMPILER}")
+  if(CMAKE_${lang}_COMPILER_ARG1)
+    separate_arguments(_arg1 NATIVE_COMMAND "${CMAKE_${lang}_COMPILER_ARG1}")
+    list(APPEND command ${_arg1})
+  endif()
+  if(CMAKE_${lang}_COMPILER_TARGET AND CMAKE_${lang}_COMPILER_ID MATCHES "Clang")
+    list(APPEND command "--target=${CMAKE_${lang}_COMPILER_TARGET}")
+  endif()
+  separate_arguments(_flags NATIVE_COMMAND "${CMAKE_${lang}_FLAGS}")
+  list(APPEND command ${_flags} -x c -dM -E -)
+  set(empty "${CMAKE_CURRENT_BINARY_DIR}/sunsafepoint_empty.c")
+  file(WRITE "${empty}" "")
+  execute_process(COMMAND ${command} INPUT_FILE "${empty}"
+    OUTPUT_VARIABLE macros ERROR_VARIABLE error RESULT_VARIABLE status)
+  if(NOT status EQUAL 0)
+    list(JOIN command " " shown)
+    message(FATAL_ERROR "sunsafepoint: `${shown}` failed (${status}):\n${error}")
+  endif()
+  list(JOIN command " " shown)
+  set(${out} "${macros}" PARENT_SCOPE)
+  set(${command_out} "${shown}" PARENT_SCOPE)
+endfunction()
+
+# _sunsafepoint_macro(OUT MACROS NAME): the value of NAME, or empty when it is not defined.
+function(_sunsafepoint_macro out macros name)
+  if(macros MATCHES "#define ${name} ([^\n]*)")
+    set(${out} "${CMAKE_MATCH_1}" PARENT_SCOPE)
+  else()
+    set(${out} "" PARENT_SCOPE)
+  endif()
+endfunction()
+
+# sunsafepoint_c_abi(PREFIX MACROS): what the compiler's macros say about the processor, in
+#   PREFIX_ARCH       the Rust target's architecture part (thumbv7em, powerpc, riscv64gc, ...),
+#                     empty when the processor is not one this module knows
+#   PREFIX_FAMILY     the Rust `target_arch` (arm, powerpc, riscv64, sparc, x86_64, aarch64)
+#   PREFIX_FLOAT      the float ABI of calls: hard, soft, single (RISC-V F only)
+#   PREFIX_ENDIAN     little or big
+#   PREFIX_POINTER    pointer width in bits
+#   PREFIX_RUSTFLAGS  codegen flags the processor needs beyond the triple's defaults
+#   PREFIX_WHY        the macros that decided, for the configure log
+function(sunsafepoint_c_abi prefix macros)
+  set(arch "")
+  set(family "")
+  set(float hard)
+  set(rustflags "")
+  set(why "")
+  foreach(name __arm__ __ARM_ARCH_PROFILE __ARM_ARCH_7EM__ __ARM_ARCH_7M__ __ARM_ARCH_6M__
+               __ARM_ARCH_8M_MAIN__ __ARM_ARCH_8M_BASE__ __ARM_ARCH __ARM_PCS_VFP __SOFTFP__ __ARM_FP
+               __aarch64__ _ARCH_PPC __powerpc64__ _SOFT_FLOAT __NO_FPRS__ __SPE__ __riscv __riscv_xlen
+               __riscv_flen __riscv_float_abi_double __riscv_float_abi_single __riscv_float_abi_soft
+               __riscv_atomic __riscv_compressed __riscv_mul __sparc__ __sparc_v8__ __sparc_v9__ __arch64__
+               __leon__ __x86_64__ __BYTE_ORDER__ __SIZEOF_POINTER__)
+    _sunsafepoint_macro(m${name} "${macros}" ${name})
+  endforeach()
+
+  if(m__arm__)
+    set(family arm)
+    if(m__ARM_ARCH_PROFILE STREQUAL "77") # 'M'
+      if(m__ARM_ARCH_7EM__)
+        set(arch thumbv7em)
+        set(why "__ARM_ARCH_7EM__ (Armv7E-M)")
+      elseif(m__ARM_ARCH_7M__)
+        set(arch thumbv7m)
+        set(why "__ARM_ARCH_7M__ (Armv7-M)")
+      elseif(m__ARM_ARCH_6M__)
+        set(arch thumbv6m)
+        set(why "__ARM_ARCH_6M__ (Armv6-M)")
+      elseif(m__ARM_ARCH_8M_MAIN__)
+        set(arch thumbv8m.main)
+        set(why "__ARM_ARCH_8M_MAIN__ (Armv8-M Mainline)")
+      elseif(m__ARM_ARCH_8M_BASE__)
+        set(arch thumbv8m.base)
+        set(why "__ARM_ARCH_8M_BASE__ (Armv8-M Baseline)")
+      endif()
+    elseif(m__ARM_ARCH_PROFILE STREQUAL "65" AND m__ARM_ARCH STREQUAL "7") # 'A'
+      set(arch armv7)
+      set(why "__ARM_ARCH_PROFILE 'A', __ARM_ARCH 7 (Armv7-A)")
+    endif()
+    if(m__ARM_PCS_VFP)
+      string(APPEND why ", __ARM_PCS_VFP (hard-float calls)")
+    else()
+      set(float soft)
+      if(m__SOFTFP__)
+        string(APPEND why ", __SOFTFP__ (soft float)")
+      else()
+        string(APPEND why ", no __ARM_PCS_VFP (soft-float calls)")
+      endif()
+    endif()
+    if(m__ARM_FP)
+      math(EXPR double_fpu "${m__ARM_FP} & 8")
+      if(double_fpu)
+        string(APPEND why ", __ARM_FP ${m__ARM_FP} (FPU with doubles)")
+      else()
+        string(APPEND why ", __ARM_FP ${m__ARM_FP} (single-precision FPU)")
+      endif()
+      # Armv7E-M's only FPU with doubles is the Cortex-M7's FPv5-D16; the triple's default
+      # is the Cortex-M4's single-precision FPv4.
+      if(double_fpu AND arch STREQUAL "thumbv7em" AND float STREQUAL "hard")
+        set(rustflags -C target-cpu=cortex-m7 -C target-feature=+fp64)
+      endif()
+    endif()
+  elseif(m__aarch64__)
+    set(family aarch64)
+    set(arch aarch64)
+    set(why "__aarch64__")
+  elseif(m_ARCH_PPC)
+    if(m__powerpc64__)
+      set(family powerpc64)
+      set(why "_ARCH_PPC, __powerpc64__")
+      set(arch powerpc64)
+      if(m__BYTE_ORDER__ STREQUAL "__ORDER_LITTLE_ENDIAN__")
+        set(arch powerpc64le)
+      endif()
+    else()
+      set(family powerpc)
+      set(why "_ARCH_PPC (32-bit PowerPC)")
+      if(m__SPE__ OR m__NO_FPRS__)
+        set(float spe)
+        string(APPEND why ", __NO_FPRS__ (no classic FPU)")
+      else()
+        set(arch powerpc)
+      endif()
+    endif()
+    if(m_SOFT_FLOAT AND NOT float STREQUAL "spe")
+      set(float soft)
+      set(arch "")
+      string(APPEND why ", _SOFT_FLOAT")
+    endif()
+  elseif(m__riscv)
+    set(family riscv${m__riscv_xlen})
+    set(why "__riscv, __riscv_xlen ${m__riscv_xlen}")
+    if(m__riscv_float_abi_double)
+      string(APPEND why ", __riscv_float_abi_double")
+      if(m__riscv_xlen STREQUAL "64")
+        set(arch riscv64gc)
+      endif()
+    elseif(m__riscv_float_abi_single)
+      set(float single)
+      string(APPEND why ", __riscv_float_abi_single")
+      if(m__riscv_xlen STREQUAL "32")
+        set(arch riscv32imafc)
+      endif()
+    else()
+      set(float soft)
+      string(APPEND why ", __riscv_float_abi_soft")
+      if(m__riscv_mul AND m__riscv_atomic AND m__riscv_compressed)
+        set(arch riscv${m__riscv_xlen}imac)
+      endif()
+    endif()
+  elseif(m__sparc__)
+    if(m__arch64__)
+      set(family sparc64)
+      set(arch sparc64)
+      set(why "__sparc__, __arch64__")
+    else()
+      set(family sparc)
+      set(why "__sparc__ (32-bit)")
+      if(m__sparc_v8__)
+        set(arch sparc)
+        if(m__leon__)
+          string(APPEND why ", __sparc_v8__, __leon__ (LEON3)")
+          set(rustflags -C target-cpu=leon3)
+        else()
+          string(APPEND why ", __sparc_v8__")
+          set(rustflags -C target-cpu=v8)
+        endif()
+      endif()
+    endif()
+    if(m_SOFT_FLOAT)
+      set(float soft)
+      set(arch "")
+      string(APPEND why ", _SOFT_FLOAT")
+    endif()
+  elseif(m__x86_64__)
+    set(family x86_64)
+    set(arch x86_64)
+    set(why "__x86_64__")
+  endif()
+
+  if(m__BYTE_ORDER__ STREQUAL "__ORDER_BIG_ENDIAN__")
+    set(endian big)
+  else()
+    set(endian little)
+  endif()
+  if(m__SIZEOF_POINTER__)
+    math(EXPR pointer "${m__SIZEOF_POINTER__} * 8")
+  else()
+    set(pointer "")
+  endif()
+  foreach(field arch family float endian pointer rustflags why)
+    string(TOUPPER "${field}" upper)
+    set(${prefix}_${upper} "${${field}}" PARENT_SCOPE)
+  endforeach()
+endfunction()
+
+# sunsafepoint_rust_triple(OUT ARCH FLOAT SYSTEM): the Rust target for an architecture part
+# and float ABI (sunsafepoint_c_abi) under CMAKE_SYSTEM_NAME SYSTEM, or empty. Systems other
+# than Linux and Windows (Generic, an RTOS) get the bare-metal target: the library is no_std
+# and needs nothing of an operating system, and those targets follow the processor's
+# standard calling convention.
+function(sunsafepoint_rust_triple out arch float system)
+  set(triple "")
+  if(system STREQUAL "Linux")
+    if(arch STREQUAL "armv7")
+      set(triple armv7-unknown-linux-gnueabi)
+      if(float STREQUAL "hard")
+        set(triple armv7-unknown-linux-gnueabihf)
+      endif()
+    elseif(arch MATCHES "^(aarch64|powerpc|powerpc64|powerpc64le|riscv64gc|sparc64|x86_64)$")
+      set(triple ${arch}-unknown-linux-gnu)
+    endif()
+  elseif(system STREQUAL "Windows")
+    if(arch STREQUAL "x86_64" AND MINGW)
+      set(triple x86_64-pc-windows-gnu)
+    elseif(arch STREQUAL "x86_64" AND MSVC)
+      set(triple x86_64-pc-windows-msvc)
+    endif()
+  else()
+    if(arch MATCHES "^thumb")
+      set(triple ${arch}-none-eabi)
+      if(float STREQUAL "hard")
+        set(triple ${arch}-none-eabihf)
+      endif()
+    elseif(arch STREQUAL "armv7")
+      set(triple armv7a-none-eabi)
+      if(float STREQUAL "hard")
+        set(triple armv7a-none-eabihf)
+      endif()
+    elseif(arch MATCHES "^riscv")
+      set(triple ${arch}-unknown-none-elf)
+    elseif(arch STREQUAL "sparc")
+      set(triple sparc-unknown-none-elf)
+    elseif(arch MATCHES "^(aarch64|x86_64)$")
+      set(triple ${arch}-unknown-none)
+    endif()
+  endif()
+  set(${out} "${triple}" PARENT_SCOPE)
+endfunction()
+
+# sunsafepoint_rust_target_abi(PREFIX RUSTC TRIPLE): the same fields as sunsafepoint_c_abi
+# (FAMILY, FLOAT, ENDIAN, POINTER) for a Rust target, from its target specification
+# (`--print target-spec-json`, unstable: RUSTC_BOOTSTRAP=1 for this query only).
+function(sunsafepoint_rust_target_abi prefix rustc triple)
+  execute_process(COMMAND "${CMAKE_COMMAND}" -E env RUSTC_BOOTSTRAP=1
+                          "${rustc}" -Z unstable-options --print target-spec-json --target "${triple}"
+    OUTPUT_VARIABLE spec ERROR_VARIABLE error RESULT_VARIABLE status)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "sunsafepoint: ${rustc} does not know the Rust target '${triple}' "
+      "(SUNSAFEPOINT_RUST_TARGET):\n${error}")
+  endif()
+  foreach(key arch abi llvm-abiname llvm-floatabi target-endian target-pointer-width features)
+    string(JSON value ERROR_VARIABLE missing GET "${spec}" "${key}")
+    if(missing)
+      set(value "")
+    endif()
+    set("spec_${key}" "${value}")
+  endforeach()
+  set(family "${spec_arch}")
+  set(pointer "${spec_target-pointer-width}")
+  set(endian little)
+  if(spec_target-endian STREQUAL "big")
+    set(endian big)
+  endif()
+  set(float hard)
+  if(family STREQUAL "arm")
+    if(spec_llvm-floatabi STREQUAL "soft" OR (NOT spec_llvm-floatabi AND NOT spec_abi MATCHES "hf$"))
+      set(float soft)
+    endif()
+  elseif(family MATCHES "^riscv")
+    if(spec_llvm-abiname MATCHES "f$")
+      set(float single)
+    elseif(NOT spec_llvm-abiname MATCHES "d$")
+      set(float soft)
+    endif()
+  elseif(spec_abi STREQUAL "spe")
+    set(float spe)
+  endif()
+  if(spec_features MATCHES "\\+soft-float")
+    set(float soft)
+  endif()
+  foreach(field family float endian pointer)
+    string(TOUPPER "${field}" upper)
+    set(${prefix}_${upper} "${${field}}" PARENT_SCOPE)
+  endforeach()
+endfunction()
+
+# What each float ABI means, for the messages.
+set(_sunsafepoint_float_abi_hard "the hard-float ABI (floating-point arguments in FPU registers)")
+set(_sunsafepoint_float_abi_soft "the soft-float ABI (floating-point arguments in integer registers)")
+set(_sunsafepoint_float_abi_single "the single-precision float ABI (doubles in integer registers)")
+set(_sunsafepoint_float_abi_spe "the SPE ABI (no classic FPU)")
+
+# sunsafepoint_check_rust_target(RUSTC TRIPLE C_PREFIX COMPILER_COMMAND): a
+# fatal error naming the ABI when TRIPLE contradicts the C compiler's (the C_PREFIX_* fields).
+function(sunsafepoint_check_rust_target rustc triple c compiler)
+  sunsafepoint_rust_target_abi(rust "${rustc}" "${triple}")
+  set(problems "")
+  if(${c}_FAMILY AND NOT rust_FAMILY STREQUAL ${c}_FAMILY)
+    list(APPEND problems "the processor: ${triple} is ${rust_FAMILY}, the C compiler's is ${${c}_FAMILY}")
+  endif()
+  if(NOT rust_FLOAT STREQUAL ${c}_FLOAT)
+    list(APPEND problems "the float ABI: ${triple} uses ${_sunsafepoint_float_abi_${rust_FLOAT}}, the C compiler ${_sunsafepoint_float_abi_${${c}_FLOAT}}")
+  endif()
+  if(NOT rust_POINTER STREQUAL ${c}_POINTER)
+    list(APPEND problems "the pointer width: ${triple} has ${rust_POINTER}-bit pointers, the C compiler ${${c}_POINTER}-bit")
+  endif()
+  if(NOT rust_ENDIAN STREQUAL ${c}_ENDIAN)
+    list(APPEND problems "the byte order: ${triple} is ${rust_ENDIAN} endian, the C compiler ${${c}_ENDIAN} endian")
+  endif()
+  if(problems)
+    list(JOIN problems "\n  " problems)
+    message(FATAL_ERROR "sunsafepoint: the Rust target ${triple} (SUNSAFEPOINT_RUST_TARGET) contradicts the C compiler "
+      "(${compiler}; ${${c}_WHY}) in\n  ${problems}\n"
+      "Objects of the two would link and then compute garbage. Give the Rust target of the C "
+      "compiler's ABI, or leave SUNSAFEPOINT_RUST_TARGET empty to derive it.")
+  endif()
+endfunction()
+
+# sunsafepoint_core_source(OUT_BUILD_STD OUT_WHY RUSTC TRIPLE): whether TRIPLE's `core` must
+# be built from the standard library's source (-Zbuild-std=core) or is installed; a fatal
+# error naming both ways when neither is there.
+function(sunsafepoint_core_source out_build_std out_why rustc triple)
+  execute_process(COMMAND "${rustc}" --print sysroot OUTPUT_VARIABLE sysroot
+    OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE status)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "sunsafepoint: `${rustc} --print sysroot` failed")
+  endif()
+  file(GLOB installed_core "${sysroot}/lib/rustlib/${triple}/lib/libcore-*.rlib")
+  set(library_source "${sysroot}/lib/rustlib/src/rust/library")
+  if(installed_core)
+    set(${out_build_std} FALSE PARENT_SCOPE)
+    set(${out_why} "installed in ${sysroot}/lib/rustlib/${triple}" PARENT_SCOPE)
+  elseif(EXISTS "${library_source}/core/Cargo.toml")
+    set(${out_build_std} TRUE PARENT_SCOPE)
+    string(CONCAT why "not installed in ${sysroot}/lib/rustlib/${triple}; built from the standard "
+      "library's source in ${library_source} (-Zbuild-std=core, RUSTC_BOOTSTRAP=1)")
+    set(${out_why} "${why}" PARENT_SCOPE)
+  else()
+    message(FATAL_ERROR "sunsafepoint: the Rust toolchain of ${rustc} (sysroot ${sysroot}) has "
+      "no `core` for ${triple}, and no standard library source to build it from. Either install "
+      "the target's core (`rustup target add ${triple}`), or the standard library's source "
+      "(`rustup component add rust-src`; on Debian `apt-get install rustc-web cargo-web "
+      "rust-web-src`, then -DSUNSAFEPOINT_CARGO=/usr/bin/cargo or SUNSAFEPOINT_CARGO=/usr/bin/cargo "
+      "in the environment), which is built with -Zbuild-std=core.")
+  endif()
+endfunction()
