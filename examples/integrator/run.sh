@@ -33,10 +33,12 @@ echo "host:                 $want"
 
 failed=0
 check_apps() { # BUILD_DIR LABEL
-    local app got
+    local app program got
     for app in app_a app_b; do
-        timeout 120 "${runner[@]}" "$1/$app/$app" > "$1/$app.txt" 2>&1 || true
-        got=$(bits_of "$1/$app.txt")
+        program="$1/$app/$app"
+        [ -e "$program" ] || program="$program.exe"
+        timeout 120 "${runner[@]}" "$program" > "$1/$app.txt" 2>&1 || true
+        got=$(bits_of "$1/$app.txt" || true)
         if [ "$got" = "$want" ]; then
             printf 'PASS %-20s %s %s\n' "$2" "$app" "$got"
         else
