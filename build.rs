@@ -64,7 +64,7 @@ fn main() {
         (false, false) => ("the libm crate", "Dekker's product"),
     };
     let why = match (mode, reachable) {
-        ("off", _) => "SUNSAFEPOINT_HARDWARE_MATH=off",
+        ("off", _) => "the instructions not used",
         (_, true) => "core::f64::math reachable",
         (_, false) => "core::f64::math not reachable (a stable compiler without RUSTC_BOOTSTRAP=1)",
     };
