@@ -1,51 +1,49 @@
 cmake_minimum_required(VERSION 3.21)
 
+# A second add_subdirectory of the library in one build (two applications of one mission
+# that each take it) reuses the first one's targets.
+if(TARGET sunsafepoint::static)
+  message(STATUS "sunsafepoint: already part of this build; reusing its targets")
+  return()
+endif()
+
 # The version has one source: the C libraries' version, [workspace.package] in Cargo.toml
 # (the Rust crate's own version, in [package], is another).
 file(READ "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml" _sunsafepoint_manifest)
-string(REGEX MATCH "\\[workspace\\.package\\][ \t\r\n]+version = \"([0-9]+\\.[0-9]+\\.[0-9]+)\""
-       _sunsafepoint_version_line "${_sunsafepoint_manifest}")
+if(NOT _sunsafepoint_manifest MATCHES "\n\\[workspace\\.package\\][^[]*\nversion = \"([0-9]+\\.[0-9]+\\.[0-9]+)\"")
+  message(FATAL_ERROR "no version = \"MAJOR.MINOR.PATCH\" in Cargo.toml's [workspace.package]")
+endif()
 set(_sunsafepoint_version "${CMAKE_MATCH_1}")
+unset(_sunsafepoint_manifest)
 
 project(sunsafepoint VERSION ${_sunsafepoint_version} LANGUAGES C)
 
-# Cargo builds the library; CMake imports what it leaves. No Corrosion: it is fetched at
-# configure time.
-find_program(SUNSAFEPOINT_CARGO cargo REQUIRED)
-# Cargo's target directory; the test command points every build at one, so that the
-# release library is built once.
-set(SUNSAFEPOINT_CARGO_TARGET_DIR "${CMAKE_CURRENT_BINARY_DIR}/cargo" CACHE PATH
-    "Cargo target directory the sunsafepoint library is built in")
-set(SUNSAFEPOINT_STATIC_LIB "${SUNSAFEPOINT_CARGO_TARGET_DIR}/release/libsunsafepoint.a")
-set(_sunsafepoint_cargo_shared_lib "${SUNSAFEPOINT_CARGO_TARGET_DIR}/release/libsunsafepoint.so")
-# The shared library under its versioned name, next to the links the loader and the linker
-# look for: libsunsafepoint.so -> libsunsafepoint.so.MAJOR (the SONAME build.rs sets) ->
-# libsunsafepoint.so.MAJOR.MINOR.PATCH.
-set(SUNSAFEPOINT_LIB_DIR "${CMAKE_CURRENT_BINARY_DIR}/lib")
-set(SUNSAFEPOINT_SONAME "libsunsafepoint.so.${PROJECT_VERSION_MAJOR}")
-set(SUNSAFEPOINT_SHARED_LIB "${SUNSAFEPOINT_LIB_DIR}/libsunsafepoint.so.${PROJECT_VERSION}")
+# The toolchain, the Rust target, the artefacts' names (cmake/SunsafepointCargo.cmake).
+include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/SunsafepointCargo.cmake")
+
 set(SUNSAFEPOINT_INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/include")
 file(GLOB_RECURSE _sunsafepoint_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.rs"
      "${CMAKE_CURRENT_SOURCE_DIR}/capi/src/*.rs" "${CMAKE_CURRENT_SOURCE_DIR}/capi/ffi/src/*.rs"
      "${CMAKE_CURRENT_SOURCE_DIR}/capi/runtime/src/*.rs")
 
 add_custom_command(
-  OUTPUT "${SUNSAFEPOINT_STATIC_LIB}" "${SUNSAFEPOINT_SHARED_LIB}"
-  COMMAND "${SUNSAFEPOINT_CARGO}" build --release --locked --package sunsafepoint-capi
+  OUTPUT "${SUNSAFEPOINT_STATIC_LIB}" ${_sunsafepoint_shared_files} ${SUNSAFEPOINT_IMPLIB}
+  COMMAND "${CMAKE_COMMAND}" -E env ${_sunsafepoint_cargo_env}
+          "${SUNSAFEPOINT_CARGO}" ${_sunsafepoint_cargo_command} --profile "${SUNSAFEPOINT_CARGO_PROFILE}"
+          --locked --package sunsafepoint-capi ${_sunsafepoint_cargo_target_args}
           --manifest-path "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml"
           --target-dir "${SUNSAFEPOINT_CARGO_TARGET_DIR}"
-  COMMAND "${CMAKE_COMMAND}" -E make_directory "${SUNSAFEPOINT_LIB_DIR}"
-  COMMAND "${CMAKE_COMMAND}" -E copy_if_different "${_sunsafepoint_cargo_shared_lib}" "${SUNSAFEPOINT_SHARED_LIB}"
-  COMMAND "${CMAKE_COMMAND}" -E create_symlink "libsunsafepoint.so.${PROJECT_VERSION}"
-          "${SUNSAFEPOINT_LIB_DIR}/${SUNSAFEPOINT_SONAME}"
-  COMMAND "${CMAKE_COMMAND}" -E create_symlink "${SUNSAFEPOINT_SONAME}" "${SUNSAFEPOINT_LIB_DIR}/libsunsafepoint.so"
+  ${_sunsafepoint_shared_steps}
   DEPENDS ${_sunsafepoint_sources} "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.lock"
+          "${CMAKE_CURRENT_SOURCE_DIR}/build.rs"
           "${CMAKE_CURRENT_SOURCE_DIR}/capi/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/capi/build.rs"
-          "${CMAKE_CURRENT_SOURCE_DIR}/capi/ffi/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/capi/runtime/Cargo.toml"
-  COMMENT "Building the sunsafepoint Rust library with cargo"
+          "${CMAKE_CURRENT_SOURCE_DIR}/capi/ffi/Cargo.toml" "${CMAKE_CURRENT_SOURCE_DIR}/capi/ffi/build.rs"
+          "${CMAKE_CURRENT_SOURCE_DIR}/capi/runtime/Cargo.toml"
+  COMMENT "Building the sunsafepoint Rust library for ${SUNSAFEPOINT_TRIPLE} with cargo"
+  VERBATIM
   USES_TERMINAL)
 add_custom_target(sunsafepoint_cargo_build ALL
-  DEPENDS "${SUNSAFEPOINT_STATIC_LIB}" "${SUNSAFEPOINT_SHARED_LIB}")
+  DEPENDS "${SUNSAFEPOINT_STATIC_LIB}" ${_sunsafepoint_shared_files})
 
 # The static library needs no system library: it is no_std (capi/), brings its own math and
 # calls only the memory routines (memcpy, memset, ...) that every C runtime has.
@@ -55,16 +53,23 @@ set_target_properties(sunsafepoint::static PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES "${SUNSAFEPOINT_INCLUDE_DIR}")
 add_dependencies(sunsafepoint::static sunsafepoint_cargo_build)
 
-add_library(sunsafepoint::shared SHARED IMPORTED GLOBAL)
-set_target_properties(sunsafepoint::shared PROPERTIES
-  IMPORTED_LOCATION "${SUNSAFEPOINT_SHARED_LIB}"
-  IMPORTED_SONAME "${SUNSAFEPOINT_SONAME}"
-  INTERFACE_INCLUDE_DIRECTORIES "${SUNSAFEPOINT_INCLUDE_DIR}")
-add_dependencies(sunsafepoint::shared sunsafepoint_cargo_build)
+if(SUNSAFEPOINT_SHARED_LIB)
+  add_library(sunsafepoint::shared SHARED IMPORTED GLOBAL)
+  set_target_properties(sunsafepoint::shared PROPERTIES
+    IMPORTED_LOCATION "${SUNSAFEPOINT_SHARED_LIB}"
+    INTERFACE_INCLUDE_DIRECTORIES "${SUNSAFEPOINT_INCLUDE_DIR}")
+  if(SUNSAFEPOINT_SONAME)
+    set_target_properties(sunsafepoint::shared PROPERTIES IMPORTED_SONAME "${SUNSAFEPOINT_SONAME}")
+  endif()
+  if(SUNSAFEPOINT_IMPLIB)
+    set_target_properties(sunsafepoint::shared PROPERTIES IMPORTED_IMPLIB "${SUNSAFEPOINT_IMPLIB}")
+  endif()
+  add_dependencies(sunsafepoint::shared sunsafepoint_cargo_build)
+endif()
 
 add_library(sunsafepoint::sunsafepoint ALIAS sunsafepoint::static)
 
-# Installation: header, both libraries, a CMake package giving the targets above, and a
+# Installation: header, the libraries, a CMake package giving the targets above, and a
 # pkg-config file. On by default only when this is the top-level project.
 option(SUNSAFEPOINT_INSTALL "Install the sunsafepoint header, libraries and package files" ${PROJECT_IS_TOP_LEVEL})
 if(SUNSAFEPOINT_INSTALL)
@@ -73,19 +78,36 @@ if(SUNSAFEPOINT_INSTALL)
   set(SUNSAFEPOINT_CMAKE_PACKAGE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/sunsafepoint")
   install(FILES "${SUNSAFEPOINT_INCLUDE_DIR}/sunsafepoint.h" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
   install(FILES "${SUNSAFEPOINT_STATIC_LIB}" DESTINATION "${CMAKE_INSTALL_LIBDIR}")
-  install(FILES "${SUNSAFEPOINT_SHARED_LIB}" "${SUNSAFEPOINT_LIB_DIR}/${SUNSAFEPOINT_SONAME}"
-                "${SUNSAFEPOINT_LIB_DIR}/libsunsafepoint.so"
-          DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-          PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  set(_sunsafepoint_executable_permissions
+      PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  if(SUNSAFEPOINT_SHARED_KIND STREQUAL "windows")
+    install(FILES "${SUNSAFEPOINT_SHARED_LIB}" DESTINATION "${CMAKE_INSTALL_BINDIR}" ${_sunsafepoint_executable_permissions})
+    install(FILES "${SUNSAFEPOINT_IMPLIB}" DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+  elseif(SUNSAFEPOINT_SHARED_LIB)
+    install(FILES ${_sunsafepoint_shared_files} DESTINATION "${CMAKE_INSTALL_LIBDIR}" ${_sunsafepoint_executable_permissions})
+  endif()
 
+  # The package records the processor and ABI it was built for; its find_package compares
+  # them with the consumer's C compiler (cmake/SunsafepointRustTarget.cmake, installed beside).
+  if(NOT _sunsafepoint_macros)
+    sunsafepoint_compiler_macros(_sunsafepoint_macros _sunsafepoint_compiler_command)
+    sunsafepoint_c_abi(_sunsafepoint_c "${_sunsafepoint_macros}")
+  endif()
+  foreach(_field ARCH FLOAT ENDIAN POINTER)
+    set(SUNSAFEPOINT_PACKAGE_${_field} "${_sunsafepoint_c_${_field}}")
+  endforeach()
+  list(JOIN _sunsafepoint_c_RUSTFLAGS " " SUNSAFEPOINT_PACKAGE_RUSTFLAGS)
+  get_filename_component(SUNSAFEPOINT_SHARED_NAME "${SUNSAFEPOINT_SHARED_LIB}" NAME)
+  get_filename_component(SUNSAFEPOINT_IMPLIB_NAME "${SUNSAFEPOINT_IMPLIB}" NAME)
   configure_package_config_file("${CMAKE_CURRENT_SOURCE_DIR}/cmake/sunsafepointConfig.cmake.in"
     "${CMAKE_CURRENT_BINARY_DIR}/sunsafepointConfig.cmake"
     INSTALL_DESTINATION "${SUNSAFEPOINT_CMAKE_PACKAGE_DIR}"
-    PATH_VARS CMAKE_INSTALL_INCLUDEDIR CMAKE_INSTALL_LIBDIR)
+    PATH_VARS CMAKE_INSTALL_INCLUDEDIR CMAKE_INSTALL_LIBDIR CMAKE_INSTALL_BINDIR)
   write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/sunsafepointConfigVersion.cmake"
     COMPATIBILITY SameMajorVersion)
   install(FILES "${CMAKE_CURRENT_BINARY_DIR}/sunsafepointConfig.cmake"
                 "${CMAKE_CURRENT_BINARY_DIR}/sunsafepointConfigVersion.cmake"
+                "${CMAKE_CURRENT_SOURCE_DIR}/cmake/SunsafepointRustTarget.cmake"
           DESTINATION "${SUNSAFEPOINT_CMAKE_PACKAGE_DIR}")
 
   # pkg-config: paths relative to the .pc file, so the prefix may move (`--prefix`). No
@@ -109,12 +131,19 @@ if(SUNSAFEPOINT_INSTALL)
 endif()
 
 if(PROJECT_IS_TOP_LEVEL)
-  # sunsafepoint.fmu (FMI 2.0 Co-Simulation); part of `all` only where FMPy's headers are found.
-  add_subdirectory(fmu)
+  # What runs on the build machine only (the FMUs, the installed package's consumers) is
+  # left out of a cross build.
+  if(NOT CMAKE_CROSSCOMPILING)
+    # sunsafepoint.fmu (FMI 2.0 Co-Simulation); part of `all` only where FMPy's headers are found.
+    add_subdirectory(fmu)
+  endif()
   include(CTest)
   if(BUILD_TESTING)
     add_subdirectory(c_tests)
-    add_subdirectory(tests/install)
+    if(NOT CMAKE_CROSSCOMPILING)
+      add_subdirectory(tests/install)
+      add_subdirectory(tests/rust_target)
+    endif()
   endif()
   option(SUNSAFEPOINT_BUILD_BENCHMARKS "Build the C benchmark against Basilisk (benches/run_c_bench.sh)" OFF)
   if(SUNSAFEPOINT_BUILD_BENCHMARKS)
