@@ -24,7 +24,13 @@ cargo package -p sunsafepoint --locked --allow-dirty --no-verify --quiet
 version=$(cargo metadata --format-version 1 --locked --no-deps |
     python3 -c 'import json, sys; print(next(p["version"] for p in json.load(sys.stdin)["packages"] if p["name"] == "sunsafepoint"))')
 crate="$target_dir/package/sunsafepoint-$version.crate"
-unpacked=$(mktemp -d)
+# Outside the workspace (cargo would take the crate for a member of it), at a path fixed for
+# this target directory: cargo hashes a path package relative to its workspace root and
+# compares file times, so a test binary built at another path would pass for fresh, with
+# that other path compiled into its env!("CARGO_MANIFEST_DIR").
+unpacked="${TMPDIR:-/tmp}/sunsafepoint-package-$(printf '%s' "$target_dir" | sha256sum | cut -c1-16)"
+rm -rf "$unpacked"
+mkdir -p "$unpacked"
 trap 'rm -rf "$unpacked"' EXIT
 tar -xzf "$crate" -C "$unpacked"
 echo "the unpacked crate's tests ($(basename "$crate"), $(du -k "$crate" | cut -f1) KiB):"
