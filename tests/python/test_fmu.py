@@ -1,10 +1,12 @@
-"""The FMU (fmu/, docs/fmi.md): sunsafepoint.fmu, FMI 2.0 Co-Simulation, run with FMPy.
+"""The FMUs (fmu/, docs/fmi.md): sunsafepoint.fmu (FMI 2.0) and sunsafepoint-fmi3.fmu
+(FMI 3.0) Co-Simulation, run with FMPy.
 
-The fixture builds the CMake target `sunsafepoint_fmu` (in SUNSAFEPOINT_FMU_BUILD_DIR, by
-default build/fmu, configured there if it is not yet). The oracle is the C library itself,
-through the ctypes binding (bindings.py), driven with the same call sequence: a reset when
-initialization mode is left, then one SunSafePoint_updateNav per communication step on the
-inputs at the step's start. "Identical" means bit for bit.
+The fixture builds the CMake targets `sunsafepoint_fmu` and `sunsafepoint_fmu3` (in
+SUNSAFEPOINT_FMU_BUILD_DIR, by default build/fmu, configured there if it is not yet). The
+oracle is the C library itself, through the ctypes binding (bindings.py), driven with the
+same call sequence: a reset when initialization mode is left, then one
+SunSafePoint_updateNav per setting of the inputs at a communication point, with the tunable
+parameters edited in its config where the FMU's are set. "Identical" means bit for bit.
 """
 
 import ctypes
@@ -127,7 +129,8 @@ def unzipped(fmu_file, tmp_path_factory):
 
 
 class Driver:
-    """What the FMI 2.0 and 3.0 drivers share: `slave`, FMPy's FMU2Slave or FMU3Slave."""
+    """What the FMI 2.0 and 3.0 drivers share: `slave`, FMPy's FMU2Slave or FMU3Slave, and
+    `prefix`, "fmi2" or "fmi3"."""
 
     def call(self, function, *args):
         """An FMI function's status (FMPy raises on fmi2Error and fmi3Error; this returns it)."""
@@ -136,10 +139,48 @@ class Driver:
         except FMICallException as error:
             return error.status
 
+    def set_inputs(self, s, omega):
+        self.set(dict(zip(SUN + RATE, list(s) + list(omega))))
+
+    def read(self):
+        """Reads the 13 real outputs, then status: (the two calls' FMI statuses, the reals,
+        the status), through the FMI functions themselves so that a warning is seen."""
+        vr = (ctypes.c_uint32 * 13)(*[self.vr[n] for n in REAL_OUTPUTS])
+        reals = (ctypes.c_double * 13)()
+        status_vr = (ctypes.c_uint32 * 1)(self.vr["status"])
+        status = (ctypes.c_int32 * 1)()
+        if self.prefix == "fmi2":
+            got = (self.call("fmi2GetReal", self.c, vr, 13, reals),
+                   self.call("fmi2GetInteger", self.c, status_vr, 1, status))
+        else:
+            got = (self.call("fmi3GetFloat64", self.c, vr, 13, reals, 13),
+                   self.call("fmi3GetInt32", self.c, status_vr, 1, status, 1))
+        return got, list(reals), status[0]
+
+    def do_step(self, t, h):
+        """One doStep from t over h, inputs as they are; returns its FMI status."""
+        if self.prefix == "fmi2":
+            return self.call("fmi2DoStep", self.c, t, h, 1)
+        flags = [ctypes.c_bool() for _ in range(3)]
+        last = ctypes.c_double()
+        return self.call("fmi3DoStep", self.c, t, h, True, *map(ctypes.byref, flags), ctypes.byref(last))
+
+    def messages(self):
+        """The log as (status, category, message) tuples."""
+        return [entry[-3:] for entry in self.log]
+
+    def step(self, t, h, s, omega):
+        """Sets the inputs and steps from t over h without reading the outputs first (as a
+        master without direct feedthrough does); returns the step's FMI status."""
+        self.set_inputs(s, omega)
+        return self.do_step(t, h)
+
 
 class Instance(Driver):
     """One FMU instance driven through FMPy's low-level FMU2Slave, with a logger that keeps
     every message and memory callbacks that count what is allocated and freed."""
+
+    prefix = "fmi2"
 
     libc = ctypes.CDLL(None)
     libc.calloc.restype = ctypes.c_void_p
@@ -187,11 +228,6 @@ class Instance(Driver):
         self.slave.enterInitializationMode()
         return self.call("fmi2ExitInitializationMode", self.c)
 
-    def step(self, t, h, s, omega):
-        """Sets the inputs, runs one fmi2DoStep from t over h; returns the step's fmi2Status."""
-        self.set(dict(zip(SUN + RATE, list(s) + list(omega))))
-        return self.call("fmi2DoStep", self.c, t, h, 1)
-
     def outputs(self):
         return self.slave.getReal([self.vr[n] for n in REAL_OUTPUTS])
 
@@ -203,12 +239,15 @@ class Instance(Driver):
 
 
 def test_fmu_archive_holds_the_model_description_and_a_libc_only_binary(fmu_file, unzipped):
-    """The target writes sunsafepoint.fmu holding exactly modelDescription.xml and
-    binaries/linux64/sunsafepoint.so; the .so needs no library but libc and exports exactly
-    the 34 FMI 2.0 Co-Simulation functions (the library's own symbols stay hidden).
+    """The target writes sunsafepoint.fmu holding exactly modelDescription.xml,
+    binaries/linux64/sunsafepoint.so and binaries/win64/sunsafepoint.dll (the test command
+    installs MinGW-w64; tests/windows/run.sh runs the DLL under Wine); the .so needs no library
+    but libc and exports exactly the 34 FMI 2.0 Co-Simulation functions (the library's own
+    symbols stay hidden).
     Verifies: SSP-FMI-1"""
     with zipfile.ZipFile(fmu_file) as archive:
-        assert sorted(archive.namelist()) == ["binaries/linux64/sunsafepoint.so", "modelDescription.xml"]
+        assert sorted(archive.namelist()) == ["binaries/linux64/sunsafepoint.so", "binaries/win64/sunsafepoint.dll",
+                                              "modelDescription.xml"]
     so = Path(unzipped) / "binaries" / "linux64" / "sunsafepoint.so"
     dynamic = subprocess.run(["readelf", "-d", str(so)], check=True, capture_output=True, text=True).stdout
     assert re.findall(r"\(NEEDED\)\s+Shared library: \[(.+?)\]", dynamic) == ["libc.so.6"]
@@ -256,6 +295,7 @@ def test_model_description_is_valid_and_complete(fmu_file, model):
     assert cs.canHandleVariableCommunicationStepSize and not cs.canBeInstantiatedOnlyOncePerProcess
     assert "fmi2ExitInitializationMode runs SunSafePoint_reset" in model.description
     assert "call fmi2Reset, set the parameters and initialize again" in model.description
+    assert "the outputs at a communication point are the guidance update on the inputs" in model.description
     units = {u.name for u in model.unitDefinitions}
     assert {"rad", "rad/s", "rad/s2"} <= units
     variables = {v.name: v for v in model.modelVariables}
@@ -264,7 +304,8 @@ def test_model_description_is_valid_and_complete(fmu_file, model):
     assert list(variables) == parameters + SUN + RATE + REAL_OUTPUTS + ["status"]
     for name in parameters:
         v = variables[name]
-        assert (v.causality, v.variability, v.initial, v.type) == ("parameter", "fixed", "exact", "Real")
+        variability = "fixed" if name.startswith("sHatBdyCmd") else "tunable"
+        assert (v.causality, v.variability, v.initial, v.type) == ("parameter", variability, "exact", "Real")
     for name in SUN + RATE:
         v = variables[name]
         assert (v.causality, v.variability, v.start) == ("input", "discrete", "0")
@@ -292,7 +333,9 @@ def test_memo_checks_through_simulate_fmu_match_the_c_library(fmu_file, library,
 
 
 def run_memo_check(fmu_file, library, check):
-    """simulate_fmu over four steps of one memo check, compared with the C library."""
+    """simulate_fmu over four steps of one memo check, compared with the C library. FMPy's
+    simulate_fmu sets the inputs, steps, then records: so the first record, at t = 0 after
+    initialization, is the first update, and each later one the update held over a step."""
     changes, s, sigma, omega_RN = MEMO_CHECKS[check]
     parameters = dict(NOMINAL, **changes)
     h, steps = 0.1, 4
@@ -303,8 +346,7 @@ def run_memo_check(fmu_file, library, check):
                           input=signal, start_values=start_values(parameters), output=REAL_OUTPUTS + ["status"])
     assert list(result["time"]) == times
     assert library.reset(**parameters) == 0
-    assert bits([result[n][0] for n in REAL_OUTPUTS]) == bits([0.0] * 13) and result["status"][0] == 0
-    for k in range(1, steps + 1):
+    for k in range(steps + 1):
         assert library.update(s, NOMINAL_OMEGA, "nav") == 0
         want = oracle_output(library)
         assert bits([result[n][k] for n in REAL_OUTPUTS]) == bits(want), f"{check}, step {k}"
@@ -534,7 +576,7 @@ def test_bad_calls_return_error_and_log(model, unzipped):
     initialized()
     refused("fmi2GetInteger", vr1, 1, int1, says="0 is not the value reference of an Integer")
     initialized()
-    refused("fmi2SetReal", vr1, 1, real1, says="sHatBdyCmd[1] is a parameter, fixed after initialization")
+    refused("fmi2SetReal", vr1, 1, real1, says="sHatBdyCmd[1] is a fixed parameter")
     initialized()
     status_vr = (fmi2ValueReference * 1)(a.vr["status"])
     refused("fmi2SetInteger", status_vr, 1, int1, says="status is an output")
@@ -551,10 +593,10 @@ def test_bad_calls_return_error_and_log(model, unzipped):
     initialized()
     refused("fmi2GetDirectionalDerivative", vr1, 1, vr1, 1, real1, real1, says="not provided")
     initialized()
-    refused("fmi2SetFMUstate", None, says="not an FMU state of this FMU")
+    refused("fmi2SetFMUstate", None, says="not an FMU state of this instance")
     foreign = (ctypes.c_uint64 * 64)()
-    refused("fmi2SetFMUstate", fmi2FMUstate(ctypes.addressof(foreign)), says="not an FMU state of this FMU")
-    refused("fmi2SetDebugLogging", 1, 1, (ctypes.c_char_p * 1)(b"logNothing"), says="unknown log category")
+    refused("fmi2SetFMUstate", fmi2FMUstate(ctypes.addressof(foreign)), says="not an FMU state of this instance")
+    refused("fmi2SetDebugLogging", 1, 1, None, says="NULL categories")
     # After all that, the instance still works.
     initialized()
     assert a.step(0.0, 0.1, (1.0, 0.0, 0.0), NOMINAL_OMEGA) == FMI_OK
@@ -575,11 +617,12 @@ def test_bad_calls_return_error_and_log(model, unzipped):
         probe.free()
 
 
-def test_parameters_are_fixed_until_reset_and_steps_may_vary(model, unzipped, library):
-    """Parameters take effect when initialization mode is left and are fixed afterwards:
-    fmi2Reset returns every variable to its start value, and new parameters then apply after
-    the next initialization; variable communication step sizes are accepted, each step
-    running one update, with the output identical to the C library's.
+def test_commanded_axis_is_fixed_until_reset_and_steps_may_vary(model, unzipped, library):
+    """The parameters take effect when initialization mode is left, and sHatBdyCmd stays
+    fixed afterwards (test_bad_calls_return_error_and_log): fmi2Reset returns every variable
+    to its start value, and a new axis then applies after the next initialization; variable
+    communication step sizes are accepted, each step running one update, with the output
+    identical to the C library's.
     Verifies: SSP-FMI-10"""
     a = Instance(model, unzipped)
     assert a.initialize(NOMINAL) == FMI_OK
@@ -688,19 +731,26 @@ def safe_mode_run(guidance_step, duration=2500.0, period=0.1, substeps=4):
     return trajectory
 
 
-def test_safe_mode_closed_loop_through_the_fmu_matches_the_c_loop(model, unzipped, library, summary):
+def test_safe_mode_closed_loop_through_the_fmu_matches_the_c_loop(new_instance, summary):
     """The main job's safe-mode scenario (rigid body, MRP feedback, 500 s eclipse) with the
     guidance from the FMU stepped at the flight software's period converges as the C run
     does (sun within 1 degree and rates below 1e-3 rad/s at the end, the sun reacquired after
     the eclipse) and its trajectory is identical, bit for bit, to the same loop with the
-    guidance from the C library through ctypes.
+    guidance from the C library through ctypes. The master sets the sensors at a
+    communication point, reads the guidance there (the same tick, as Basilisk's task runs
+    the module) and then steps. The same loop with the guidance one period late (the outputs
+    read only after doStep, from an FMU without direct feedthrough) follows another
+    trajectory.
     Verifies: SSP-FMI-11"""
-    instance = Instance(model, unzipped)
+    instance = new_instance()
     assert instance.initialize(SAFE_MODE) == FMI_OK
 
     def through_fmu(t, h, heading, omega):
-        assert instance.step(t, h, heading, omega) == FMI_OK
-        return instance.outputs()
+        instance.set_inputs(heading, omega)
+        statuses, guidance, status = instance.read()
+        assert statuses == (FMI_OK, FMI_OK) and status == 0
+        assert instance.do_step(t, h) == FMI_OK
+        return guidance
 
     c_library = Library()
     assert c_library.reset(**SAFE_MODE) == 0
@@ -709,24 +759,43 @@ def test_safe_mode_closed_loop_through_the_fmu_matches_the_c_loop(model, unzippe
         assert c_library.update(heading, omega, "nav") == 0
         return oracle_output(c_library)
 
+    late_library, held = Library(), [[0.0] * 13]
+    assert late_library.reset(**SAFE_MODE) == 0
+
+    def one_period_late(t, h, heading, omega):
+        guidance = held[0]
+        assert late_library.update(heading, omega, "nav") == 0
+        held[0] = oracle_output(late_library)
+        return guidance
+
     fmu_run = safe_mode_run(through_fmu)
     c_run = safe_mode_run(through_c)
+    late_run = safe_mode_run(one_period_late)
     instance.free()
     assert fmu_run == c_run
     t, _, omega, angle = fmu_run[-1]
     assert angle < math.radians(1.0) and math.sqrt(dot(omega, omega)) < 1e-3
     before = [a for t, _, _, a in fmu_run if 900.0 <= t < 1000.0]
     assert max(before) < math.radians(1.0)
-    reacquired = next(t for t, _, _, a in fmu_run if t >= 1500.0 and a < math.radians(1.0))
-    summary([f"FMU safe mode: identical to the C loop over {len(fmu_run)} periods; final sun angle "
-             f"{math.degrees(angle):.4f} deg, |omega| {math.sqrt(dot(omega, omega)):.2e} rad/s; "
-             f"within 1 deg {reacquired - 1500.0:.1f} s after the eclipse"])
+
+    def reacquired(run):
+        return next(t for t, _, _, a in run if t >= 1500.0 and a < math.radians(1.0)) - 1500.0
+
+    deviation = max(abs(a - b) for (_, _, _, a), (_, _, _, b) in zip(fmu_run, late_run))
+    assert deviation > 0.0
+    summary([f"FMU {instance.prefix} safe mode, same tick: identical to the C loop over {len(fmu_run)} periods; "
+             f"final sun angle {math.degrees(angle):.4f} deg, |omega| {math.sqrt(dot(omega, omega)):.2e} rad/s; "
+             f"within 1 deg {reacquired(fmu_run):.1f} s after the eclipse (guidance one period late: "
+             f"{reacquired(late_run):.1f} s, sun angle up to {math.degrees(deviation):.3f} deg away)"])
 
 
 # ---- FMI 3.0 Co-Simulation: sunsafepoint-fmi3.fmu, from the same sources ----
 
 class Instance3(Driver):
-    """One instance of the FMI 3.0 FMU through FMPy's FMU3Slave, keeping every log message."""
+    """One instance of the FMI 3.0 FMU through FMPy's FMU3Slave, keeping every log message
+    as (status, category, message)."""
+
+    prefix = "fmi3"
 
     def __init__(self, model, unzipped, name="sunsafepoint"):
         from fmpy.fmi3 import FMU3Slave
@@ -752,17 +821,14 @@ class Instance3(Driver):
         self.slave.enterInitializationMode(startTime=0.0)
         return self.call("fmi3ExitInitializationMode", self.c)
 
-    def step(self, t, h, s, omega):
-        self.set(dict(zip(SUN + RATE, list(s) + list(omega))))
-        flags = [ctypes.c_bool() for _ in range(3)]
-        last = ctypes.c_double()
-        return self.call("fmi3DoStep", self.c, t, h, True, *map(ctypes.byref, flags), ctypes.byref(last))
-
     def outputs(self):
         return self.slave.getFloat64([self.vr[n] for n in REAL_OUTPUTS])
 
     def status(self):
         return self.slave.getInt32([self.vr["status"]])[0]
+
+    def free(self):
+        self.slave.freeInstance()
 
 
 @pytest.fixture(scope="session")
@@ -777,15 +843,17 @@ def unzipped3(fmu3_file, tmp_path_factory):
 
 def test_fmi3_fmu_is_valid_needs_only_libc_and_exports_only_fmi3(fmu3_file, unzipped3, model, model3):
     """The target sunsafepoint_fmu3 writes sunsafepoint-fmi3.fmu (FMI 3.0 Co-Simulation):
-    modelDescription.xml and binaries/x86_64-linux/sunsafepoint.so, which needs only libc and
-    exports exactly FMI 3.0's functions; validate_fmu finds nothing; the variables are the
-    FMI 2.0 FMU's, with the same value references, causality, variability and units, plus
-    the independent variable time.
+    modelDescription.xml, binaries/x86_64-windows/sunsafepoint.dll and
+    binaries/x86_64-linux/sunsafepoint.so, which needs only libc and exports exactly FMI
+    3.0's functions; validate_fmu finds nothing; the variables are the FMI 2.0 FMU's, with
+    the same value references, causality, variability and units, plus the independent
+    variable time; no text of its model description speaks of FMI 2.0.
     Verifies: SSP-FMI-13"""
     from fmpy.fmi3 import _FMU3
 
     with zipfile.ZipFile(fmu3_file) as archive:
-        assert sorted(archive.namelist()) == ["binaries/x86_64-linux/sunsafepoint.so", "modelDescription.xml"]
+        assert sorted(archive.namelist()) == ["binaries/x86_64-linux/sunsafepoint.so",
+                                              "binaries/x86_64-windows/sunsafepoint.dll", "modelDescription.xml"]
     so = Path(unzipped3) / "binaries" / "x86_64-linux" / "sunsafepoint.so"
     dynamic = subprocess.run(["readelf", "-d", str(so)], check=True, capture_output=True, text=True).stdout
     assert re.findall(r"\(NEEDED\)\s+Shared library: \[(.+?)\]", dynamic) == ["libc.so.6"]
@@ -799,6 +867,8 @@ def test_fmi3_fmu_is_valid_needs_only_libc_and_exports_only_fmi3(fmu3_file, unzi
     cs = model3.coSimulation
     assert (cs.canGetAndSetFMUstate, cs.canSerializeFMUstate, cs.hasEventMode) == (True, True, False)
     assert "fmi3ExitInitializationMode runs SunSafePoint_reset" in model3.description
+    with zipfile.ZipFile(fmu3_file) as archive:
+        assert not re.search(r"fmi2|FMI 2", archive.read("modelDescription.xml").decode())
     two = {v.name: (v.valueReference, v.causality, v.variability, v.initial, v.unit, v.start)
            for v in model.modelVariables}
     three = {v.name: (v.valueReference, v.causality, v.variability, v.initial, v.unit, v.start)
@@ -858,3 +928,276 @@ def test_fmi3_warnings_errors_and_fmu_state_behave_as_fmi2s(model3, unzipped3, l
     assert "Co-Simulation only" in c.log[-1][2]
     for instance in (a, b, c):
         instance.slave.freeInstance()
+
+
+# ---- both standards: the same tick, tunable parameters, lenient calls ----
+
+TUNABLE = ["minUnitMag", "smallAngle", "omega_RN_B[1]", "omega_RN_B[2]", "omega_RN_B[3]", "sunAxisSpinRate"]
+FIXED = [f"sHatBdyCmd[{i}]" for i in (1, 2, 3)]
+
+
+@pytest.fixture(params=["fmi2", "fmi3"])
+def new_instance(request, model, unzipped, model3, unzipped3):
+    """Makes instances of the FMI 2.0 or the FMI 3.0 FMU (one test run for each)."""
+    if request.param == "fmi2":
+        return lambda name="sunsafepoint": Instance(model, unzipped, name)
+    return lambda name="sunsafepoint": Instance3(model3, unzipped3, name)
+
+
+def sun_heading(rng):
+    """A sun heading of one of the kinds the update tells apart, for NOMINAL's parameters
+    (sHatBdyCmd b3, minUnitMag 0.1, smallAngle 0.01 deg): (kind, heading)."""
+    kind = rng.choice(("random", "tiny", "aligned", "opposed", "nonfinite"))
+    if kind == "random":
+        v = [rng.gauss(0.0, 1.0) for _ in range(3)]
+        scale = 10.0 ** rng.uniform(-0.9, 3.0)
+        return kind, tuple(scale * x for x in v)
+    if kind == "tiny":
+        # At and around minUnitMag, far below it, and the zero vector.
+        norm = rng.choice((0.1, math.nextafter(0.1, 1.0), math.nextafter(0.1, 0.0), 1e-310, 0.0, 0.05))
+        v = [rng.gauss(0.0, 1.0) for _ in range(3)]
+        n = math.sqrt(sum(x * x for x in v))
+        return kind, tuple(norm * x / n for x in v)
+    # Within and just beyond smallAngle of +-b3 (and exactly on the axis).
+    angle = rng.choice((0.0, rng.uniform(0.0, 2.0 * NOMINAL["smallAngle"])))
+    phase = rng.uniform(0.0, 2.0 * math.pi)
+    scale = 10.0 ** rng.uniform(-0.9, 2.0)
+    v = (math.sin(angle) * math.cos(phase), math.sin(angle) * math.sin(phase), math.cos(angle))
+    if kind == "aligned":
+        return kind, tuple(scale * x for x in v)
+    if kind == "opposed":
+        return kind, (scale * v[0], scale * v[1], -scale * v[2])
+    v = [rng.uniform(-1.0, 1.0) for _ in range(3)]
+    v[rng.randrange(3)] = rng.choice((math.nan, math.inf, -math.inf))
+    return kind, tuple(v)
+
+
+def body_rate(rng):
+    """A body rate, now and then non-finite (a refused update)."""
+    omega = [rng.uniform(-0.05, 0.05) for _ in range(3)]
+    if rng.random() < 0.02:
+        omega[rng.randrange(3)] = math.nan
+    return tuple(omega)
+
+
+def read_at_point(instance, want_status, want, reads=1):
+    """Reads the outputs `reads` times at one communication point, after its inputs were set:
+    each read gives the C library's update, the first one runs it (fmi2Warning/fmi3Warning
+    when its status is not OK, with one warning logged) and the others change nothing."""
+    instance.log.clear()
+    expected_fmi = FMI_OK if want_status == 0 else FMI_WARNING
+    for k in range(reads):
+        statuses, reals, status = instance.read()
+        assert bits(reals) == want and status == want_status
+        assert statuses == ((expected_fmi if k == 0 else FMI_OK), FMI_OK)
+    warnings = [m for m in instance.messages() if m[0] == FMI_WARNING]
+    assert len(warnings) == (0 if want_status == 0 else 1), instance.messages()
+
+
+def test_outputs_are_the_update_on_the_inputs_of_the_same_communication_point(new_instance, library, summary):
+    """Driven as Basilisk's task runs the module, for 2,000 communication points of random,
+    tiny, aligned, opposed and non-finite sun headings (and now and then a non-finite body
+    rate): after the inputs are set and before doStep, the outputs and status are the C
+    library's SunSafePoint_updateNav on those inputs bit for bit, from t = 0 on; reading
+    them again runs no second update (one warning per refused update); inputs set again at
+    the same point give a fresh update; doStep returns the warning of a refused update and
+    leaves the outputs unchanged.
+    Verifies: SSP-FMI-16"""
+    rng = random.Random(27)
+    a = new_instance()
+    assert a.initialize(NOMINAL) == FMI_OK
+    assert library.reset(**NOMINAL) == 0
+    h, kinds, statuses = 0.5, {}, {}
+    for k in range(2000):
+        kind, s = sun_heading(rng)
+        omega = body_rate(rng)
+        kinds[kind] = kinds.get(kind, 0) + 1
+        a.set_inputs(s, omega)
+        want_status = library.update(s, omega, "nav")
+        read_at_point(a, want_status, bits(oracle_output(library)), reads=3 if k % 7 == 0 else 1)
+        if k % 11 == 5:  # the master sets the inputs again at this point
+            kind, s = sun_heading(rng)
+            a.set_inputs(s, omega)
+            want_status = library.update(s, omega, "nav")
+            read_at_point(a, want_status, bits(oracle_output(library)))
+        statuses[want_status] = statuses.get(want_status, 0) + 1
+        want = bits(oracle_output(library))
+        assert a.do_step(k * h, h) == (FMI_OK if want_status == 0 else FMI_WARNING)
+        after, reals, status = a.read()
+        assert after == (FMI_OK, FMI_OK) and bits(reals) == want and status == want_status
+    a.free()
+    names = {v: n for n, v in CONSTANTS.items() if n.startswith("SUNSAFEPOINT_STATUS_")}
+    summary([f"FMU {a.prefix} same tick: 2000 points bit-identical to SunSafePoint_updateNav on the same inputs; "
+             f"headings {dict(sorted(kinds.items()))}; statuses "
+             f"{ {names[s][20:]: n for s, n in sorted(statuses.items())} }"])
+
+
+def test_tunable_parameters_take_effect_at_the_next_update_as_in_c(new_instance, library):
+    """minUnitMag, smallAngle, omega_RN_B and sunAxisSpinRate set between communication
+    points (valid values and invalid ones) take effect at the next update exactly as the same
+    fields edited in the C library's config: the outputs and status are bit-identical over
+    600 points, a value set after the outputs were read at a point gives a fresh update
+    there, and the parameters read back as set. sHatBdyCmd stays fixed: setting it in step
+    mode is refused.
+    Verifies: SSP-FMI-17"""
+    rng = random.Random(17)
+    a = new_instance()
+    assert a.initialize(NOMINAL) == FMI_OK
+    assert library.reset(**NOMINAL) == 0
+    values = dict(start_values(NOMINAL))
+    edited = set()
+
+    def edit():
+        name = rng.choice(TUNABLE)
+        if name == "minUnitMag":
+            value = rng.choice((0.0, 0.5, 1.0, rng.uniform(0.0, 2.0), -1.0, math.nan))
+        elif name == "smallAngle":
+            value = rng.choice((0.0, 0.1, 1.0, rng.uniform(0.0, 0.5), -0.1, math.inf))
+        else:
+            value = rng.choice((0.0, rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1), math.nan))
+        a.set({name: value})
+        values[name] = value
+        edited.add(name)
+        field, _, index = name.partition("[")
+        if index:
+            getattr(library.config, field)[int(index[0]) - 1] = value
+        else:
+            setattr(library.config, field, value)
+
+    statuses = set()
+    for k in range(600):
+        if rng.random() < 0.3:
+            edit()
+        kind, s = sun_heading(rng)
+        omega = tuple(rng.uniform(-0.05, 0.05) for _ in range(3))
+        a.set_inputs(s, omega)
+        want_status = library.update(s, omega, "nav")
+        statuses.add(want_status)
+        read_at_point(a, want_status, bits(oracle_output(library)))
+        if k % 13 == 0:  # edited after the read: the next read at this point is a fresh update
+            edit()
+            want_status = library.update(s, omega, "nav")
+            read_at_point(a, want_status, bits(oracle_output(library)))
+        assert a.do_step(k * 0.1, 0.1) in (FMI_OK, FMI_WARNING)
+    assert edited == set(TUNABLE)
+    assert {0, CONSTANTS["SUNSAFEPOINT_STATUS_INVALID_PARAMETER"]} <= statuses
+    names = TUNABLE + FIXED
+    if a.prefix == "fmi2":
+        read_back = a.slave.getReal([a.vr[n] for n in names])
+    else:
+        read_back = a.slave.getFloat64([a.vr[n] for n in names])
+    assert bits(read_back) == bits([values[n] for n in names])
+    a.log.clear()
+    setter = "fmi2SetReal" if a.prefix == "fmi2" else "setFloat64"
+    args = (a.c, (ctypes.c_uint32 * 1)(0), 1, (ctypes.c_double * 1)(1.0)) if a.prefix == "fmi2" else ([0], [1.0])
+    assert a.call(setter, *args) == FMI_ERROR
+    assert "sHatBdyCmd[1] is a fixed parameter" in a.messages()[-1][2]
+    a.free()
+
+
+def test_every_output_depends_on_the_six_inputs_and_four_parameters_are_tunable(model, model3):
+    """Both model descriptions, as FMPy's read_model_description reads them: every output
+    (the 13 reals and status) depends on the six inputs (<ModelStructure>), with no
+    dependency in initialization mode (where they keep their start values); minUnitMag,
+    smallAngle, omega_RN_B and sunAxisSpinRate are tunable parameters, sHatBdyCmd fixed.
+    Verifies: SSP-FMI-18"""
+    for m in (model, model3):
+        assert [u.variable.name for u in m.outputs] == REAL_OUTPUTS + ["status"]
+        for unknown in m.outputs:
+            assert [d.name for d in unknown.dependencies] == SUN + RATE, (m.fmiVersion, unknown.variable.name)
+        assert [u.variable.name for u in m.initialUnknowns] == REAL_OUTPUTS + ["status"]
+        assert all(u.dependencies == [] for u in m.initialUnknowns)
+        parameters = {v.name: v.variability for v in m.modelVariables if v.causality == "parameter"}
+        assert parameters == dict([(n, "fixed") for n in FIXED] + [(n, "tunable") for n in TUNABLE])
+
+
+def test_an_unlisted_log_category_is_ignored_with_a_warning_and_the_instance_goes_on(new_instance, library):
+    """SetDebugLogging with a category the FMU does not list (the standard's logEvents, as
+    importers pass by default) beside one it lists returns a warning naming the ignored
+    category, switches the listed one, and leaves the instance usable: it initializes and
+    its outputs are the C library's.
+    Verifies: SSP-FMI-19"""
+    a = new_instance()
+    categories = (ctypes.c_char_p * 2)(b"logEvents", b"logAll")
+    assert a.call(f"{a.prefix}SetDebugLogging", a.c, True, 2, categories) == FMI_WARNING
+    status, category, message = a.messages()[-1]
+    assert (status, category) == (FMI_WARNING, "logStatusWarning")
+    assert 'log category "logEvents" ignored' in message
+    assert a.initialize(NOMINAL) == FMI_OK
+    assert library.reset(**NOMINAL) == 0
+    a.set_inputs((1.0, 0.0, 0.0), NOMINAL_OMEGA)
+    assert library.update((1.0, 0.0, 0.0), NOMINAL_OMEGA, "nav") == 0
+    statuses, reals, status = a.read()
+    assert statuses == (FMI_OK, FMI_OK) and status == 0 and bits(reals) == bits(oracle_output(library))
+    assert a.do_step(0.0, 0.1) == FMI_OK
+    a.free()
+
+
+def test_calls_with_empty_arrays_succeed(model, unzipped, model3, unzipped3):
+    """Array functions the FMUs do not provide succeed when the arrays are empty and refuse
+    a value reference: FMI 3.0's Binary, Clock, interval, shift and derivative functions and
+    FMI 2.0's derivative functions; the instances go on stepping.
+    Verifies: SSP-FMI-20"""
+    a = Instance3(model3, unzipped3)
+    assert a.initialize(NOMINAL) == FMI_OK
+    empty = {
+        "fmi3GetBinary": (None, 0, None, None, 0), "fmi3SetBinary": (None, 0, None, None, 0),
+        "fmi3GetClock": (None, 0, None), "fmi3SetClock": (None, 0, None),
+        "fmi3GetIntervalDecimal": (None, 0, None, None), "fmi3GetIntervalFraction": (None, 0, None, None, None),
+        "fmi3GetShiftDecimal": (None, 0, None), "fmi3GetShiftFraction": (None, 0, None, None),
+        "fmi3SetIntervalDecimal": (None, 0, None), "fmi3SetIntervalFraction": (None, 0, None, None),
+        "fmi3SetShiftDecimal": (None, 0, None), "fmi3SetShiftFraction": (None, 0, None, None),
+        "fmi3GetFloat32": (None, 0, None, 0), "fmi3SetUInt64": (None, 0, None, 0),
+        "fmi3GetOutputDerivatives": (None, 0, None, None, 0),
+        "fmi3GetDirectionalDerivative": (None, 0, None, 0, None, 0, None, 0),
+        "fmi3GetAdjointDerivative": (None, 0, None, 0, None, 0, None, 0),
+    }
+    for function, args in empty.items():
+        assert a.call(function, a.c, *args) == FMI_OK, function
+    assert a.step(0.0, 0.1, (1.0, 0.0, 0.0), NOMINAL_OMEGA) == FMI_OK
+    one = (ctypes.c_uint32 * 1)(0)
+    sizes, binaries = (ctypes.c_size_t * 1)(), (ctypes.POINTER(ctypes.c_ubyte) * 1)()
+    for function, args, kind in (("fmi3GetBinary", (one, 1, sizes, binaries, 1), "Binary"),
+                                 ("fmi3SetClock", (one, 1, (ctypes.c_bool * 1)()), "Clock")):
+        assert a.call(function, a.c, *args) == FMI_ERROR
+        assert f"0 is not the value reference of a {kind} variable" in a.log[-1][2]
+        assert a.call("fmi3Reset", a.c) == FMI_OK and a.initialize(NOMINAL) == FMI_OK
+    a.free()
+    b = Instance(model, unzipped)
+    assert b.initialize(NOMINAL) == FMI_OK
+    assert b.call("fmi2GetDirectionalDerivative", b.c, None, 0, None, 0, None, None) == FMI_OK
+    assert b.call("fmi2SetRealInputDerivatives", b.c, None, 0, None, None) == FMI_OK
+    assert b.call("fmi2GetRealOutputDerivatives", b.c, None, 0, None, None) == FMI_OK
+    assert b.step(0.0, 0.1, (1.0, 0.0, 0.0), NOMINAL_OMEGA) == FMI_OK
+    b.free()
+
+
+def test_the_platform_folders_come_from_system_and_processor_and_windows_needs_mingw(tmp_path, fmu_file):
+    """Configured for Linux on 64-bit Arm, only the FMI 3.0 FMU is built (aarch64-linux: FMI
+    2.0 names no folder for it); on RISC-V, neither, with a message naming the combination;
+    without x86_64-w64-mingw32-gcc the FMUs hold their Linux binary only, which the configure
+    says, and there is no Windows library to build.
+    Verifies: SSP-FMI-21"""
+    import fmpy
+
+    cmake = shutil.which("cmake") or str(Path(sys.executable).parent / "cmake")
+    headers = Path(fmpy.__file__).parent / "c-code"
+
+    def configure(name, *options):
+        build = tmp_path / name
+        done = subprocess.run([cmake, "-S", str(ROOT), "-B", str(build), "-G", "Unix Makefiles",
+                               "-DBUILD_TESTING=OFF", f"-DSUNSAFEPOINT_FMI2_INCLUDE_DIR={headers}", *options],
+                              capture_output=True, text=True)
+        assert done.returncode == 0, done.stderr
+        targets = subprocess.run([cmake, "--build", str(build), "--target", "help"], capture_output=True,
+                                 text=True).stdout
+        return done.stdout, targets
+
+    out, targets = configure("arm", "-DCMAKE_SYSTEM_NAME=Linux", "-DCMAKE_SYSTEM_PROCESSOR=aarch64")
+    assert "FMI 2.0 names no platform folder for aarch64; no sunsafepoint.fmu" in out
+    assert "sunsafepoint_fmu3_binary" in targets and "sunsafepoint_fmu_binary" not in targets
+    out, targets = configure("riscv", "-DCMAKE_SYSTEM_NAME=Linux", "-DCMAKE_SYSTEM_PROCESSOR=riscv64")
+    assert "no FMU for Linux on riscv64" in out and "sunsafepoint_fmu3_binary" not in targets
+    out, targets = configure("no-mingw", "-DSUNSAFEPOINT_MINGW_CC=/nonexistent/x86_64-w64-mingw32-gcc")
+    assert "no x86_64-w64-mingw32-gcc: the FMUs hold the x86_64-linux binary only" in out
+    assert "sunsafepoint_fmu3_binary" in targets and "sunsafepoint_windows_library" not in targets
