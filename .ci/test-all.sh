@@ -51,13 +51,18 @@ setup() {
     # `apt-get update` and a round of triggers). The stages' scripts still install what they
     # miss themselves: these lists only spare them the calls.
     local wanted=(pkg-config cppcheck) missing=() package stage
+    # Debian's Rust with its standard library's source, and the MinGW-w64 linker.
+    local fmu_windows_packages=(rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64)
     # CROSS_PACKAGES: the cross stage's (tests/cross/run.sh).
     source tests/cross/debian_rust.sh
     for stage in "${stages[@]}"; do
         case $stage in
             cross) wanted+=("${CROSS_PACKAGES[@]}") ;;
             # tests/windows/build.sh and tests/windows/run.sh
-            windows) wanted+=(rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64 wine64) ;;
+            windows) wanted+=("${fmu_windows_packages[@]}" wine64) ;;
+            # The FMUs' Windows binaries, which the CMake build of either stage packs
+            # (fmu/CMakeLists.txt: without MinGW-w64 the FMUs would hold Linux binaries only).
+            c | python) wanted+=("${fmu_windows_packages[@]}") ;;
             coverage) wanted+=(llvm-22) ;;
         esac
     done
@@ -93,10 +98,11 @@ stage_rust() {
 }
 
 stage_c() {
-    step "c: CMake build and CTest (install, consumer and ABI tests, sunsafepoint.fmu)"
+    step "c: CMake build and CTest (install, consumer and ABI tests, the FMUs for Linux and Windows)"
     cmake -S . -B build/test -DCMAKE_BUILD_TYPE=Release -DSUNSAFEPOINT_CARGO_TARGET_DIR="$CARGO_TARGET_DIR" > /dev/null
-    # `all` holds the FMUs here: their FMI headers come from the fmpy in .venv.
-    cmake --build build/test -j2 --target all sunsafepoint_fmu
+    # `all` holds the FMUs here: their FMI headers come from the fmpy in .venv; naming them
+    # makes a build without the headers fail.
+    cmake --build build/test -j2 --target all sunsafepoint_fmu sunsafepoint_fmu3
     ctest --test-dir build/test --output-on-failure
     step "c: the C tests under AddressSanitizer and UndefinedBehaviorSanitizer"
     cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=Debug -DSUNSAFEPOINT_SANITIZE=ON \
@@ -111,8 +117,8 @@ stage_cross() {
 }
 
 stage_windows() {
-    step "windows: the DLL, the static library and the FMU's win64 binary under Wine (tests/windows/run.sh)"
-    # Adds binaries/win64 to the `c` stage's sunsafepoint.fmu, into target/windows/sunsafepoint.fmu.
+    step "windows: the DLL, the static library and the FMUs' Windows binaries under Wine (tests/windows/run.sh)"
+    # The FMUs are the `c` stage's, each holding its Linux and its Windows binary.
     SUNSAFEPOINT_FMU_BUILD_DIR="$PWD/build/test" bash tests/windows/run.sh
 }
 

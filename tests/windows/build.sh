@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The Windows x86-64 C library, and the FMU's win64 binary, built on Linux with mingw-w64.
+# The Windows x86-64 C library, built on Linux with mingw-w64.
 #
-# Usage: bash tests/windows/build.sh [LINUX_FMU]
+# Usage: bash tests/windows/build.sh
 #
 # Builds the C library for x86_64-pc-windows-gnu with Debian's Rust toolchain (rustc-web,
 # with the standard library's source for -Zbuild-std=core) and x86_64-w64-mingw32-gcc as
@@ -14,12 +14,9 @@
 #   sunsafepoint.def       the DLL's exports (for `lib /def:sunsafepoint.def /machine:x64`)
 #   libsunsafepoint.a      the static library (MinGW; no DLL needed at run time)
 #   sunsafepoint.h         the header
-# With LINUX_FMU (sunsafepoint.fmu from the CMake target sunsafepoint_fmu), it also compiles
-# fmu/sunsafepoint_fmu.c against the Windows static library into binaries/win64/sunsafepoint.dll,
-# with the GUID of LINUX_FMU's model description, and writes target/windows/sunsafepoint.fmu:
-# LINUX_FMU's files plus binaries/win64 (one FMU for Linux and Windows). The FMI 2.0 headers
-# come from FMPy's wheel, as in fmu/CMakeLists.txt (SUNSAFEPOINT_FMI2_INCLUDE_DIR, or the
-# Python that has fmpy: .venv first, then PATH).
+# The FMUs' Windows binaries come from the CMake build (fmu/CMakeLists.txt), which runs the
+# same cargo command in <cargo target directory>/windows: target/windows too in the test
+# command, so the two share one build.
 # Installs missing Debian packages (apt-get, --no-install-recommends). Outputs go to target/.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -59,49 +56,3 @@ cp "$release/sunsafepoint.dll" "$release/libsunsafepoint.dll.a" "$release/libsun
 } > "$dist/sunsafepoint.def"
 x86_64-w64-mingw32-dlltool -m i386:x86-64 -d "$dist/sunsafepoint.def" -D sunsafepoint.dll -l "$dist/sunsafepoint.dll.lib"
 echo "Windows library in $dist: $(cd "$dist" && ls | tr '\n' ' ')"
-
-# ---- The FMU's win64 binary ---------------------------------------------------------------
-linux_fmu=${1:-}
-[ -n "$linux_fmu" ] || exit 0
-if [ ! -f "$linux_fmu" ]; then
-    echo "FAIL: no FMU at $linux_fmu (build the CMake target sunsafepoint_fmu first)"
-    exit 1
-fi
-headers=${SUNSAFEPOINT_FMI2_INCLUDE_DIR:-}
-if [ -z "$headers" ]; then
-    for python in .venv/bin/python3 python3 python; do
-        if headers=$("$python" -c "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))" 2> /dev/null); then
-            break
-        fi
-        headers=""
-    done
-fi
-if [ -z "$headers" ] || [ ! -f "$headers/fmi2Functions.h" ]; then
-    echo "FAIL: no FMI 2.0 headers (pip install fmpy==0.3.32, or set SUNSAFEPOINT_FMI2_INCLUDE_DIR)"
-    exit 1
-fi
-stage=target/windows/fmu
-rm -rf "$stage"
-mkdir -p "$stage/binaries/win64"
-guid=$(python3 -c 'import re, sys, zipfile
-text = zipfile.ZipFile(sys.argv[1]).read("modelDescription.xml").decode()
-print(re.search(r"\bguid=\"([^\"]+)\"", text).group(1))' "$linux_fmu")
-# FMI2_Export is __declspec(dllexport) on Windows: the DLL exports the fmi2* functions only.
-x86_64-w64-mingw32-gcc -std=c99 -O2 -Wall -Wextra -Wpedantic -Werror -shared -s -static-libgcc \
-    -isystem "$headers" -Iinclude "-DSUNSAFEPOINT_FMU_GUID=\"$guid\"" fmu/sunsafepoint_fmu.c \
-    "$dist/libsunsafepoint.a" -Wl,--gc-sections -o "$stage/binaries/win64/sunsafepoint.dll"
-python3 - "$linux_fmu" "$stage/binaries/win64/sunsafepoint.dll" target/windows/sunsafepoint.fmu <<'EOF'
-# Copies the Linux FMU's entries and adds binaries/win64/sunsafepoint.dll, with fixed times.
-import sys, zipfile
-source, dll, destination = sys.argv[1:]
-with zipfile.ZipFile(source) as fmu, zipfile.ZipFile(destination, "w", zipfile.ZIP_DEFLATED) as out:
-    for info in fmu.infolist():
-        if not info.filename.startswith("binaries/win64/"):
-            out.writestr(info, fmu.read(info.filename))
-    entry = zipfile.ZipInfo("binaries/win64/sunsafepoint.dll", date_time=(2000, 1, 1, 0, 0, 0))
-    entry.compress_type = zipfile.ZIP_DEFLATED
-    entry.external_attr = 0o644 << 16
-    with open(dll, "rb") as f:
-        out.writestr(entry, f.read())
-EOF
-echo "FMU for linux64 and win64: target/windows/sunsafepoint.fmu"

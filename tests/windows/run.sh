@@ -1,15 +1,14 @@
 #!/usr/bin/env bash
-# The Windows x86-64 C library and the FMU's win64 binary, under Wine, checked against the
+# The Windows x86-64 C library and the FMUs' Windows binaries, under Wine, checked against the
 # Linux x86-64 host.
 #
 # Usage: bash tests/windows/run.sh
-#   SUNSAFEPOINT_FMU_BUILD_DIR  CMake build holding sunsafepoint.fmu (default build/test; if
-#                               the variable is set, the FMU must be there, else its part is
-#                               skipped when there is none)
+#   SUNSAFEPOINT_FMU_BUILD_DIR  CMake build holding sunsafepoint.fmu and sunsafepoint-fmi3.fmu
+#                               (default build/test; if the variable is set, the FMUs must be
+#                               there, else their part is skipped when there are none)
 #
 # 1. tests/windows/build.sh builds the Windows library (target/windows/dist/: sunsafepoint.dll,
-#    its import libraries libsunsafepoint.dll.a and sunsafepoint.dll.lib, libsunsafepoint.a) and,
-#    from the Linux sunsafepoint.fmu, the FMU for linux64 and win64 (target/windows/sunsafepoint.fmu).
+#    its import libraries libsunsafepoint.dll.a and sunsafepoint.dll.lib, libsunsafepoint.a).
 # 2. The cross test program (c_tests/cross/check.c with c_tests/cross/hosted.c: the memo checks
 #    1-7 and 50,000 hashed cases) is linked with x86_64-w64-mingw32-gcc twice, against the
 #    static library and through the DLL's import library, run by wine64, and its output (CR
@@ -18,10 +17,12 @@
 # 3. The DLL must export exactly the functions the header declares (as c_tests/abi/exports.cmake
 #    checks for the Linux shared library) and import nothing but KERNEL32.dll and msvcrt.dll;
 #    the import library sunsafepoint.dll.lib must give a program the same imports as libsunsafepoint.dll.a.
-# 4. c_tests/windows/fmu_master.c, built for Windows (LoadLibrary) and for Linux (dlopen), steps
-#    the FMU's win64 and linux64 binaries through the memo's checks: the same bits. The win64
-#    binary must export fmi2* functions only and import nothing but KERNEL32.dll and msvcrt.dll;
-#    where a Python has fmpy (.venv first), fmpy.validation must pass the FMU for both platforms.
+# 4. c_tests/windows/fmu_master.c, built for Windows (LoadLibrary) and for Linux (dlopen), runs
+#    each FMU's Windows and Linux binaries (built by the CMake targets sunsafepoint_fmu and
+#    sunsafepoint_fmu3: binaries/win64 and linux64, x86_64-windows and x86_64-linux) through the
+#    memo's checks: the same bits on both platforms, and in both standards. Each DLL must export
+#    its standard's functions only and import nothing but KERNEL32.dll and msvcrt.dll; where a
+#    Python has fmpy (.venv first), fmpy.validation must pass both FMUs for both platforms.
 # Wine runs in a prefix of its own, target/windows/wineprefix (WINEDEBUG=-all). Installs
 # missing Debian packages (apt-get, --no-install-recommends). Outputs go to target/; the
 # source tree and Cargo.lock must be left as they were.
@@ -46,15 +47,15 @@ wineserver=$(command -v wineserver || echo /usr/lib/wine/wineserver)
 
 # ---- Builds -------------------------------------------------------------------------------
 fmu_dir=${SUNSAFEPOINT_FMU_BUILD_DIR:-build/test}
-linux_fmu=""
-if [ -f "$fmu_dir/sunsafepoint.fmu" ]; then
-    linux_fmu=$fmu_dir/sunsafepoint.fmu
+fmus=""
+if [ -f "$fmu_dir/sunsafepoint.fmu" ] && [ -f "$fmu_dir/sunsafepoint-fmi3.fmu" ]; then
+    fmus="$fmu_dir/sunsafepoint.fmu $fmu_dir/sunsafepoint-fmi3.fmu"
 elif [ -n "${SUNSAFEPOINT_FMU_BUILD_DIR:-}" ]; then
-    fail "no sunsafepoint.fmu in $fmu_dir (build the CMake target sunsafepoint_fmu there)"
+    fail "no sunsafepoint.fmu and sunsafepoint-fmi3.fmu in $fmu_dir (build the CMake targets sunsafepoint_fmu and sunsafepoint_fmu3 there)"
 else
-    echo "SKIP the FMU's win64 binary: no $fmu_dir/sunsafepoint.fmu (build the CMake target sunsafepoint_fmu)"
+    echo "SKIP the FMUs' Windows binaries: no $fmu_dir/sunsafepoint.fmu (build the CMake targets sunsafepoint_fmu and sunsafepoint_fmu3)"
 fi
-bash tests/windows/build.sh ${linux_fmu:+"$linux_fmu"}
+bash tests/windows/build.sh
 
 echo "building the host library (cargo build --release -p sunsafepoint-capi)"
 cargo build --release --locked --quiet -p sunsafepoint-capi
@@ -152,10 +153,9 @@ run_case() {
 run_case static "static (libsunsafepoint.a), wine64"
 run_case dll "DLL (libsunsafepoint.dll.a), wine64"
 
-# ---- The FMU ------------------------------------------------------------------------------
-if [ -n "$linux_fmu" ]; then
+# ---- The FMUs -----------------------------------------------------------------------------
+if [ -n "$fmus" ]; then
     t=$SECONDS
-    fmu=target/windows/sunsafepoint.fmu
     headers=${SUNSAFEPOINT_FMI2_INCLUDE_DIR:-}
     if [ -z "$headers" ]; then
         for python in .venv/bin/python3 python3; do
@@ -163,51 +163,75 @@ if [ -n "$linux_fmu" ]; then
                 2> /dev/null) && break
         done
     fi
-    python3 - "$fmu" "$out/fmu" <<'EOF'
-import re, sys, zipfile
-fmu = zipfile.ZipFile(sys.argv[1])
-names = sorted(fmu.namelist())
-print("    " + sys.argv[1] + ": " + " ".join(names))
-for name in ("binaries/linux64/sunsafepoint.so", "binaries/win64/sunsafepoint.dll"):
-    with open(sys.argv[2] + "/" + name.split("/")[-1], "wb") as f:
-        f.write(fmu.read(name))
-guid = re.search(r"\bguid=\"([^\"]+)\"", fmu.read("modelDescription.xml").decode()).group(1)
-open(sys.argv[2] + "/guid.txt", "w").write(guid)
-EOF
-    guid=$(cat "$out/fmu/guid.txt")
     master_flags=(-std=c99 -O2 -Wall -Wextra -Wpedantic -Werror -isystem "$headers" c_tests/windows/fmu_master.c)
     gcc "${master_flags[@]}" -ldl -o "$out/fmu/fmu_master"
     x86_64-w64-mingw32-gcc "${master_flags[@]}" -static-libgcc -o "$out/fmu/fmu_master.exe"
-    "$out/fmu/fmu_master" "$out/fmu/sunsafepoint.so" "$guid" > "$out/fmu/linux64.txt" 2> "$out/fmu/linux64.log" || true
-    (cd "$out/fmu" && timeout 120 "$wine" fmu_master.exe sunsafepoint.dll "$guid" > win64.raw 2> win64.log) || true
-    tr -d '\r' < "$out/fmu/win64.raw" > "$out/fmu/win64.txt"
-    steps=$(grep -c '^memo check' "$out/fmu/linux64.txt" || true)
-    if grep -q 'every call returned as documented' "$out/fmu/linux64.txt" &&
-        cmp -s "$out/fmu/win64.txt" "$out/fmu/linux64.txt"; then
-        echo "PASS sunsafepoint.fmu binaries/win64 (wine64) and binaries/linux64: $steps steps of the memo checks, bit-identical [$((SECONDS - t)) s]"
+    for fmu in $fmus; do
+        # This FMU's FMI version, its two platform folders and its GUID; its binaries go to
+        # $out/fmu/<version>-sunsafepoint.{so,dll}.
+        read -r version linux windows token < <(python3 - "$fmu" "$out/fmu" <<'EOF'
+import re, sys, zipfile
+fmu = zipfile.ZipFile(sys.argv[1])
+names = fmu.namelist()
+text = fmu.read("modelDescription.xml").decode()
+version = re.search(r'fmiVersion="([23])', text).group(1)
+linux, windows = {"2": ("linux64", "win64"), "3": ("x86_64-linux", "x86_64-windows")}[version]
+for folder, suffix in ((linux, "so"), (windows, "dll")):
+    name = "binaries/%s/sunsafepoint.%s" % (folder, suffix)
+    if name in names:
+        with open("%s/%s-sunsafepoint.%s" % (sys.argv[2], version, suffix), "wb") as f:
+            f.write(fmu.read(name))
+token = re.search(r'\b(?:guid|instantiationToken)="([^"]+)"', text).group(1)
+print(version, linux, windows, token)
+EOF
+        )
+        name=$(basename "$fmu")
+        dll=$out/fmu/$version-sunsafepoint.dll
+        if [ ! -f "$dll" ] || [ ! -f "$out/fmu/$version-sunsafepoint.so" ]; then
+            fail "$name holds no binaries/$windows/sunsafepoint.dll beside binaries/$linux (was x86_64-w64-mingw32-gcc found at configure?)"
+            continue
+        fi
+        "$out/fmu/fmu_master" "$version" "$out/fmu/$version-sunsafepoint.so" "$token" > "$out/fmu/$version-linux.txt" \
+            2> "$out/fmu/$version-linux.log" || true
+        (cd "$out/fmu" && timeout 120 "$wine" fmu_master.exe "$version" "$version-sunsafepoint.dll" "$token" \
+            > "$version-windows.raw" 2> "$version-windows.log") || true
+        tr -d '\r' < "$out/fmu/$version-windows.raw" > "$out/fmu/$version-windows.txt"
+        points=$(grep -c '^memo check' "$out/fmu/$version-linux.txt" || true)
+        if grep -q 'every call returned as documented' "$out/fmu/$version-linux.txt" &&
+            cmp -s "$out/fmu/$version-windows.txt" "$out/fmu/$version-linux.txt"; then
+            echo "PASS $name binaries/$windows (wine64) and binaries/$linux: $points points of the memo checks, outputs read before and after each step, bit-identical"
+        else
+            fail "$name binaries/$windows and binaries/$linux differ, or a call failed:"
+            diff "$out/fmu/$version-windows.txt" "$out/fmu/$version-linux.txt" | head -4 | sed 's/^/    /' || true
+            tail -n 3 "$out/fmu/$version-windows.log" "$out/fmu/$version-linux.log" | sed 's/^/    /'
+        fi
+        fmu_exports=$(dll_exports "$dll")
+        if [ -n "$fmu_exports" ] && ! grep -qv "^fmi$version" <<< "$fmu_exports"; then
+            echo "PASS binaries/$windows/sunsafepoint.dll exports $(echo "$fmu_exports" | wc -l) fmi$version* functions and nothing else ($(stat -c %s "$dll") bytes)"
+        else
+            fail "binaries/$windows/sunsafepoint.dll exports other symbols than fmi$version*: $(echo "$fmu_exports" | grep -v "^fmi$version" | tr '\n' ' ')"
+        fi
+        system_only "$dll"
+    done
+    if [ -f "$out/fmu/2-linux.txt" ] && [ -f "$out/fmu/3-linux.txt" ] &&
+        cmp -s <(cut -d' ' -f2- "$out/fmu/2-linux.txt") <(cut -d' ' -f2- "$out/fmu/3-linux.txt"); then
+        echo "PASS the FMI 2.0 and FMI 3.0 binaries give the same statuses and bits [$((SECONDS - t)) s]"
     else
-        fail "sunsafepoint.fmu binaries/win64 and binaries/linux64 differ, or a call failed:"
-        diff "$out/fmu/win64.txt" "$out/fmu/linux64.txt" | head -4 | sed 's/^/    /' || true
-        tail -n 3 "$out/fmu/win64.log" "$out/fmu/linux64.log" | sed 's/^/    /'
+        fail "the FMI 2.0 and FMI 3.0 binaries differ"
     fi
-    fmu_exports=$(dll_exports "$out/fmu/sunsafepoint.dll")
-    if [ -n "$fmu_exports" ] && ! grep -qv '^fmi2' <<< "$fmu_exports"; then
-        echo "PASS binaries/win64/sunsafepoint.dll exports $(echo "$fmu_exports" | wc -l) fmi2* functions and nothing else ($(stat -c %s "$out/fmu/sunsafepoint.dll") bytes)"
-    else
-        fail "binaries/win64/sunsafepoint.dll exports other symbols than fmi2*: $(echo "$fmu_exports" | grep -v '^fmi2' | tr '\n' ' ')"
-    fi
-    system_only "$out/fmu/sunsafepoint.dll"
     for python in .venv/bin/python3 python3; do
         if "$python" -c "import fmpy" 2> /dev/null; then
-            if report=$("$python" -c 'import sys, fmpy
+            for fmu in $fmus; do
+                if report=$("$python" -c 'import sys, fmpy
 from fmpy.validation import validate_fmu
 problems, platforms = validate_fmu(sys.argv[1]), fmpy.supported_platforms(sys.argv[1])
 print("problems %s, platforms %s" % (problems, " ".join(platforms)))
 sys.exit(0 if not problems and {"linux64", "win64"} <= set(platforms) else 1)' "$fmu"); then
-                echo "PASS fmpy.validation.validate_fmu($fmu): $report"
-            else
-                fail "fmpy.validation.validate_fmu($fmu): $report"
-            fi
+                    echo "PASS fmpy.validation.validate_fmu($fmu): $report"
+                else
+                    fail "fmpy.validation.validate_fmu($fmu): $report"
+                fi
+            done
             break
         fi
     done
