@@ -89,11 +89,16 @@ void fmu_free(FmuInstance *c) {
     release(c);
 }
 
+/* Whether debug logging is on for `category`. */
+static int debug_logging(const FmuInstance *c, int category) {
+    if (!c->loggingOn) return 0;
+    return c->categoryOn[category] || c->categoryOn[LOG_ALL];
+}
+
 void fmu_log(const FmuInstance *c, FmuStatus status, int category, const char *format, ...) {
     char text[512];
     va_list args;
-    int wanted = c->loggingOn && (c->categoryOn[category] || c->categoryOn[LOG_ALL]);
-    if (status == FMU_OK && !wanted) return;
+    if (status == FMU_OK && !debug_logging(c, category)) return;
     va_start(args, format);
     (void)vsnprintf(text, sizeof text, format, args);
     va_end(args);
@@ -162,7 +167,8 @@ FmuStatus fmu_set_experiment(FmuInstance *c, const char *function, double startT
                              double stopTime) {
     FmuState *s = &c->state;
     int stop_ok = stopTime >= startTime && is_finite(stopTime);
-    if (!is_finite(startTime) || (stopTimeDefined && !stop_ok)) {
+    int stop_bad = stopTimeDefined && !stop_ok;
+    if (!is_finite(startTime) || stop_bad) {
         fmu_log(c, FMU_ERROR, LOG_ERROR,
                 "%s: the start time must be finite and the stop time finite and not before it", function);
         return fmu_fail(c);
@@ -229,11 +235,12 @@ static FmuStatus outputs_current(FmuInstance *c, const char *function) {
 
 /* ---- values ---- */
 
-static int is_output(uint32_t vr) { return vr >= VR_SIGMA_BR; }
+static int is_output(uint32_t vr) { return vr >= VR_SIGMA_BR && vr < VR_TIME; }
 
 /* Whether `vr` names a real variable: FMI 3.0 has time besides the 28 of both. */
 static int is_real(const FmuInstance *c, uint32_t vr) {
-    return vr < VR_REAL_COUNT || (vr == VR_TIME && c->fmiVersion == 3);
+    if (vr < VR_REAL_COUNT) return 1;
+    return vr == VR_TIME && c->fmiVersion == 3;
 }
 
 /* The storage of real value reference `vr` (is_real). */
@@ -272,7 +279,8 @@ static FmuStatus bad_reference(FmuInstance *c, const char *function, uint32_t vr
 int fmu_arrays_ok(FmuInstance *c, const char *function, const uint32_t vr[], size_t nvr, const void *values,
                   size_t nValues) {
     int null_array = vr == NULL || values == NULL;
-    if (nValues == nvr && (nvr == 0 || !null_array)) return 1;
+    int arrays_given = nvr == 0 || !null_array;
+    if (nValues == nvr && arrays_given) return 1;
     fmu_log(c, FMU_ERROR, LOG_ERROR,
             "%s: %lu value references need %lu values (every variable is a scalar), got %lu%s", function,
             (unsigned long)nvr, (unsigned long)nvr, (unsigned long)nValues, null_array ? ", or a NULL array" : "");
