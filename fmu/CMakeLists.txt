@@ -164,13 +164,14 @@ function(sunsafepoint_add_fmu target source template version_script platform win
   endif()
 
   # The archive, with fixed file times so that equal inputs give an equal file.
+  string(REPLACE ";" " " _entry_list "${_entries}")
   add_custom_command(
     OUTPUT "${fmu_file}"
     COMMAND "${CMAKE_COMMAND}" -E rm -f "${fmu_file}"
     COMMAND "${CMAKE_COMMAND}" -E tar cf "${fmu_file}" --format=zip "--mtime=2000-01-01 00:00:00 UTC" ${_entries}
     WORKING_DIRECTORY "${_stage}"
     DEPENDS ${_archive_depends}
-    COMMENT "Packing ${fmu_file}: ${_entries}"
+    COMMENT "Packing ${fmu_file}: ${_entry_list}"
     VERBATIM)
   add_custom_target(${target} ALL DEPENDS "${fmu_file}")
   if(_fmu_windows)

@@ -1176,7 +1176,8 @@ def test_the_platform_folders_come_from_system_and_processor_and_windows_needs_m
     """Configured for Linux on 64-bit Arm, only the FMI 3.0 FMU is built (aarch64-linux: FMI
     2.0 names no folder for it); on RISC-V, neither, with a message naming the combination;
     without x86_64-w64-mingw32-gcc the FMUs hold their Linux binary only, which the configure
-    says, and there is no Windows library to build.
+    says, and there is no Windows library to build (the cargo target directory is the test
+    command's, so the library is not built again).
     Verifies: SSP-FMI-21"""
     import fmpy
 
@@ -1198,6 +1199,11 @@ def test_the_platform_folders_come_from_system_and_processor_and_windows_needs_m
     assert "sunsafepoint_fmu3_binary" in targets and "sunsafepoint_fmu_binary" not in targets
     out, targets = configure("riscv", "-DCMAKE_SYSTEM_NAME=Linux", "-DCMAKE_SYSTEM_PROCESSOR=riscv64")
     assert "no FMU for Linux on riscv64" in out and "sunsafepoint_fmu3_binary" not in targets
-    out, targets = configure("no-mingw", "-DSUNSAFEPOINT_MINGW_CC=/nonexistent/x86_64-w64-mingw32-gcc")
+    out, targets = configure("no-mingw", "-DSUNSAFEPOINT_MINGW_CC=/nonexistent/x86_64-w64-mingw32-gcc",
+                             f"-DSUNSAFEPOINT_CARGO_TARGET_DIR={os.environ.get('CARGO_TARGET_DIR', ROOT / 'target')}")
     assert "no x86_64-w64-mingw32-gcc: the FMUs hold the x86_64-linux binary only" in out
     assert "sunsafepoint_fmu3_binary" in targets and "sunsafepoint_windows_library" not in targets
+    subprocess.run([cmake, "--build", str(tmp_path / "no-mingw"), "--target", "sunsafepoint_fmu"], check=True,
+                   capture_output=True)
+    with zipfile.ZipFile(tmp_path / "no-mingw" / "sunsafepoint.fmu") as archive:
+        assert sorted(archive.namelist()) == ["binaries/linux64/sunsafepoint.so", "modelDescription.xml"]
