@@ -1,6 +1,7 @@
 # The memo's checks (section 4) and Basilisk's two extra unit cases, one program each,
 # and the checks of the input policy (bad input, parameter edits, overlapping buffers);
-# each runs through both update entry points.
+# each runs through both update entry points. No libm: their maths is
+# tests/support/c/portable_math.h, so that they run on every target (c_tests/boards/).
 set(SUNSAFEPOINT_MEMO_CHECKS
   check1_nominal check2_no_sun check3_aligned check4_opposed check5_opposed_b1
   check6_no_sun_no_search check7_spin)
@@ -14,7 +15,10 @@ foreach(check IN LISTS SUNSAFEPOINT_MEMO_CHECKS SUNSAFEPOINT_POLICY_CHECKS)
   endif()
   add_executable(${check} ${check}.c)
   add_dependencies(sunsafepoint_c_tests ${check})
-  target_link_libraries(${check} PRIVATE sunsafepoint::sunsafepoint m)
+  target_link_libraries(${check} PRIVATE sunsafepoint::sunsafepoint)
+  if(TARGET sunsafepoint_test_board)
+    target_link_libraries(${check} PRIVATE sunsafepoint_test_board)
+  endif()
   set_target_properties(${check} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
   target_compile_options(${check} PRIVATE -Wall -Wextra -Wpedantic -Werror)
   if(SUNSAFEPOINT_SANITIZE)

@@ -10,7 +10,7 @@ int main(int argc, char **argv) {
 
     config.sunAxisSpinRate = 0.1;
     s[0] = 3.0; /* |s| = 3: the spin axis is the unit heading (1,0,0) */
-    want.sigma_BR[1] = -tan(MEMO_PI / 8.0);
+    want.sigma_BR[1] = -portable_tan(MEMO_PI / 8.0);
     want.omega_RN_B[0] = 0.1;
     want.omega_BR_B[0] = omega_BN_B[0] - 0.1;
     return argc == 2 && run_check(argv[1], &config, s, omega_BN_B, &want) == 0 ? 0 : 1;

@@ -15,6 +15,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../../tests/support/c/portable_math.h"
 #include "../common/expect.h"
 #include "../common/update_inputs.h"
 #include "wiring.h"
@@ -103,7 +104,7 @@ static void expect_accepted(const char *what, SunSafePointConfig *config, const 
                    out.domega_RN_B[i] == 0.0,
                "%s: non-finite output component %d", what, i);
     }
-    EXPECT(sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) <= 1.0, "%s: |sigma_BR| > 1", what);
+    EXPECT(portable_sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) <= 1.0, "%s: |sigma_BR| > 1", what);
     EXPECT(isfinite(config->sunAngleErr), "%s: non-finite sunAngleErr", what);
 }
 

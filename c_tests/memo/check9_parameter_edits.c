@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "../../tests/support/c/portable_math.h"
 #include "../common/expect.h"
 #include "../common/update_inputs.h"
 #include "wiring.h"
@@ -23,7 +24,7 @@ static int through_nav = 0;
 int main(int argc, char **argv) {
     static const double sun_x[3] = {1.0, 0.0, 0.0}, short_sun[3] = {0.5, 0.0, 0.0}, near_axis[3] = {0.01, 0.0, 1.0};
     static const double rate[3] = {0.01, 0.5, -0.2};
-    const double t = tan(3.14159265358979323846 / 8.0);
+    const double t = portable_tan(PORTABLE_PI / 8.0);
     SunSafePointConfig config;
     AttGuidMsgPayload out, before;
     int32_t status;
@@ -37,7 +38,7 @@ int main(int argc, char **argv) {
     config.sHatBdyCmd[2] = 1.0;
     EXPECT(SunSafePoint_reset(&config, 0) == SUNSAFEPOINT_STATUS_OK, "reset");
     EXPECT(update_from(&config, through_nav, short_sun, rate, &out) == SUNSAFEPOINT_STATUS_OK, "update");
-    EXPECT(fabs(out.sigma_BR[1] + t) < 1e-15, "sun used: sigma_BR[1] = %g", out.sigma_BR[1]);
+    EXPECT(portable_fabs(out.sigma_BR[1] + t) < 1e-15, "sun used: sigma_BR[1] = %g", out.sigma_BR[1]);
 
     /* minUnitMag edited, no reset: the 0.5-long heading is now no sun; omega_RN_B edited:
      * the search rate is the new one. */

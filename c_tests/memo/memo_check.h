@@ -1,15 +1,20 @@
 /* Shared by the memo checks: the memo's nominal inputs (section 5), its equations evaluated
- * independently of the library (benches/c/memo_transcription.h, and eqs. 8-9 here), and the
- * Table 2 tolerance comparison.
+ * independently of the library (tests/support/c/memo_transcription.h, and eqs. 8-9 here),
+ * and the Table 2 tolerance comparison. Their square roots, arccosines and tangents come
+ * from tests/support/c/portable_math.h, not the C library's libm, so that the checks run on
+ * every target under QEMU (c_tests/boards/).
  * Each check program takes one argument, "imu" or "nav", choosing the update entry point. */
 #ifndef MEMO_CHECK_H
 #define MEMO_CHECK_H
 
-#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
-#include "../../benches/c/memo_transcription.h"
+#include "../../tests/support/c/portable_math.h"
+#define MEMO_SQRT portable_sqrt
+#define MEMO_ACOS portable_acos
+#define MEMO_TAN portable_tan
+#include "../../tests/support/c/memo_transcription.h"
 #include "../common/update_inputs.h"
 #include "wiring.h"
 #include "sunsafepoint.h"
@@ -31,7 +36,7 @@ static void nominal_config(SunSafePointConfig *config) {
     config->minUnitMag = 0.1;
 }
 
-static double norm3(const double a[3]) { return sqrt(memo_dot(a, a)); }
+static double norm3(const double a[3]) { return portable_sqrt(memo_dot(a, a)); }
 static void cross3(const double a[3], const double b[3], double out[3]) {
     out[0] = a[1] * b[2] - a[2] * b[1];
     out[1] = a[2] * b[0] - a[0] * b[2];
@@ -84,7 +89,7 @@ static AttGuidMsgPayload memo_expected(const SunSafePointConfig *config, const d
 static int expect_vector(const char *name, const double got[3], const double want[3]) {
     int i, failures = 0;
     for (i = 0; i < 3; i++) {
-        if (!(fabs(got[i] - want[i]) <= TOLERANCE)) {
+        if (!(portable_fabs(got[i] - want[i]) <= TOLERANCE)) {
             fprintf(stderr, "FAIL %s[%d]: got %.17g, want %.17g\n", name, i, got[i], want[i]);
             failures++;
         }
@@ -135,7 +140,7 @@ static inline int memo_check1(const char *wiring) {
     AttGuidMsgPayload want;
     double s[3], omega_BN_B[3];
     nominal_case(&config, s, omega_BN_B, &want);
-    want.sigma_BR[1] = -tan(MEMO_PI / 8.0);
+    want.sigma_BR[1] = -portable_tan(MEMO_PI / 8.0);
     return run_check(wiring, &config, s, omega_BN_B, &want);
 }
 

@@ -29,5 +29,7 @@ SECTIONS
         . = ALIGN(4);
         __bss_end = .;
     } > RAM
+    /* Where a C library's heap starts (newlib's _sbrk; the C checks' test boards link newlib). */
+    PROVIDE(end = __bss_end);
     __stack_top = ORIGIN(RAM) + LENGTH(RAM);
 }

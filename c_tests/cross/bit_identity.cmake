@@ -1,0 +1,31 @@
+# cross.bit_identity: runs the target's cross_check under the emulator and compares its
+# output with the host's line for line: every case's hash, the memo checks and the summary.
+#   cmake -DEMULATOR=<command, |-separated> -DPROGRAM=<cross_check> -DREFERENCE=<host output>
+#         -DOUTPUT=<target output> -P bit_identity.cmake
+string(REPLACE "|" ";" _emulator "${EMULATOR}")
+execute_process(COMMAND ${_emulator} "${PROGRAM}" OUTPUT_FILE "${OUTPUT}" RESULT_VARIABLE _status)
+file(STRINGS "${REFERENCE}" _host)
+file(STRINGS "${OUTPUT}" _target)
+set(_cases ${_host})
+list(FILTER _cases INCLUDE REGEX "^[0-9]")
+list(LENGTH _cases _cases)
+set(_memo ${_target})
+list(FILTER _memo INCLUDE REGEX "^memo check .*: PASSED$")
+list(LENGTH _memo _memo)
+list(LENGTH _host _host_lines)
+list(LENGTH _target _target_lines)
+if(_cases EQUAL 0)
+  message(FATAL_ERROR "no cases in the host's output ${REFERENCE}")
+endif()
+set(_line 0)
+foreach(_h _t IN ZIP_LISTS _host _target)
+  math(EXPR _line "${_line} + 1")
+  if(NOT _h STREQUAL _t)
+    message(FATAL_ERROR "the target's output differs from the host's at line ${_line} (exit status ${_status}):\n"
+                        "  target: \"${_t}\"\n  host:   \"${_h}\"\n(${OUTPUT} against ${REFERENCE})")
+  endif()
+endforeach()
+if(NOT _status EQUAL 0 OR NOT _host_lines EQUAL _target_lines)
+  message(FATAL_ERROR "exit status ${_status}, ${_target_lines} lines against the host's ${_host_lines}")
+endif()
+message("memo checks ${_memo}/14 passed, ${_cases} cases bit-identical to x86-64")
