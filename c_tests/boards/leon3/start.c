@@ -1,8 +1,8 @@
 /* Start code of a test program on the SPARC V8 LEON3 under QEMU (leon3_generic): RAM at
  * 0x40000000 (leon3.ld), the APBUART for output. _start enables the FPU (PSR.EF), marks the
- * register window above the start one invalid (WIM), sets the stack and calls board_start,
- * which zeroes .bss, runs main and prints its status as the last line, "exit status N",
- * which the emulator wrapper (qemu.sh) turns into its own exit status. Traps stay disabled
+ * register window above the start one invalid (WIM), sets the stack, zeroes .bss, calls main
+ * and prints its status as the last line, "exit status N", which the emulator wrapper
+ * (qemu.sh) turns into its own exit status. Traps stay disabled
  * (PSR.ET = 0): a trap, such as a register-window overflow deeper than six calls, puts the
  * processor in error mode, which QEMU reports and stops on; the run then fails for want of
  * its last line. At the end `ta 0` with traps disabled makes QEMU's LEON3 shut down. Linked
@@ -33,17 +33,17 @@ static void put_string(const char *s) {
 
 extern uint32_t __bss_start[], __bss_end[];
 
-void __attribute__((noreturn, used)) board_start(void) {
+void __attribute__((used)) board_clear_bss(void) {
     uint32_t *d;
-    int status;
-    char digits[12];
-    unsigned magnitude;
-    int n = 0;
     for (d = __bss_start; d < __bss_end; d++) *d = 0;
-    status = main();
+}
+
+void __attribute__((noreturn, used)) board_exit(int status) {
+    char digits[12];
+    unsigned magnitude = status < 0 ? 0u - (unsigned)status : (unsigned)status;
+    int n = 0;
     if (last_written != '\n') apbuart_put('\n');
     put_string(status < 0 ? "exit status -" : "exit status ");
-    magnitude = status < 0 ? 0u - (unsigned)status : (unsigned)status;
     do {
         digits[n++] = (char)('0' + magnitude % 10u);
         magnitude /= 10u;
@@ -73,7 +73,11 @@ __asm__(".section .text.start,\"ax\",@progbits\n"
         "  set __stack_top, %sp\n"
         "  sub %sp, 96, %sp\n" /* the callee's register save area */
         "  mov %g0, %fp\n"
-        "  call board_start\n"
+        "  call board_clear_bss\n"
+        "  nop\n"
+        "  call main\n" /* from here, not from a C frame: one register window fewer */
+        "  nop\n"
+        "  call board_exit\n" /* main's status, in %o0 */
         "  nop\n"
         "1: b 1b\n"
         "  nop\n"
