@@ -6,7 +6,10 @@
 #   lint      cargo fmt --check, clippy and rustdoc (warnings are errors), cppcheck + MISRA C:2012
 #   rust      cargo test: the core, the C ABI from Rust, the header drift check, the main job
 #   c         the CMake build (libraries, FMUs) and CTest, then the C tests under ASan + UBSan
-#   cross     five other processors under QEMU, bit-identical to x86-64 (tests/cross/run.sh)
+#   cross     five other processors under QEMU (tests/cross/run.sh): per processor, CMake with
+#             its toolchain file (cmake/toolchains/) and test board, then CTest on the target
+#             (memo and policy checks, 50,000 cases bit-identical to x86-64), and the
+#             bare-metal example on the Cortex-M4F
 #   windows   Windows x86-64 under Wine (tests/windows/run.sh)
 #   fuzz      a short libFuzzer run of reset and update
 #   python    the Basilisk extension built and installed, then pytest: Basilisk 2.12.1 and
@@ -106,7 +109,7 @@ stage_c() {
 }
 
 stage_cross() {
-    step "cross: other processors under QEMU (tests/cross/run.sh)"
+    step "cross: five processors under QEMU: cmake -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/<processor>.cmake, ctest (tests/cross/run.sh)"
     bash tests/cross/run.sh
 }
 

@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "basilisk_module.h"
-#include "memo_transcription.h"
+#include "../../tests/support/c/memo_transcription.h"
 #include "sunsafepoint.h"
 
 enum { INPUTS = 512 };

@@ -1,6 +1,6 @@
 /* The cross benchmark: one update per input through sunsafepoint's SunSafePoint_updateNav
  * (built with -DBENCH_OURS) or through the plain C transcription of the memo
- * (benches/c/memo_transcription.h, built with -DBENCH_PORT and the target's libm), on the
+ * (tests/support/c/memo_transcription.h, built with -DBENCH_PORT and the target's libm), on the
  * same inputs (inputs.h, written on the host by make_inputs.c), on each branch.
  *
  * 1. Instructions: every update is called between bench_marker_begin() and
@@ -25,7 +25,7 @@
 #include "sunsafepoint.h"
 
 #ifdef BENCH_PORT
-#include "memo_transcription.h"
+#include "../../tests/support/c/memo_transcription.h"
 #endif
 
 void *memcpy(void *restrict dst, const void *restrict src, size_t n);

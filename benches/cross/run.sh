@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Cost and size of one update on five processors, sunsafepoint against the plain C
-# transcription of the memo (benches/c/memo_transcription.h), measured under QEMU.
+# transcription of the memo (tests/support/c/memo_transcription.h), measured under QEMU.
 # A benchmark, not a test: bash benches/cross/run.sh [INPUTS]   (INPUTS per branch, 16)
 #
 #   m4f      thumbv7em-none-eabihf                 Cortex-M4F   qemu-system-arm -M mps2-an386
@@ -9,10 +9,11 @@
 #   leon3    sparc-unknown-none-elf, leon3         LEON3        qemu-system-sparc -M leon3_generic
 #   riscv64  riscv64gc-unknown-linux-gnu           RV64GC       qemu-riscv64 (static)
 #
-# The libraries are built as tests/cross/run.sh builds them (Debian's Rust, -Zbuild-std=core,
-# the same target directory, so one build serves both). benches/cross/bench.c is linked
-# twice per target with the cross test's start code (c_tests/cross; on the Cortex-M, the
-# bare-metal example's): with the library (-DBENCH_OURS, -nostdlib on bare metal) and with
+# The libraries are built as tests/cross/run.sh builds them: CMake with each processor's
+# toolchain file (cmake/toolchains/), the same build and cargo target directories, so one
+# build serves both. benches/cross/bench.c is linked twice per target with the cross test's
+# platform layer and start code (c_tests/cross; on the Cortex-M the bare-metal example's,
+# on the LEON3 the test board's, c_tests/boards/leon3): with the library (-DBENCH_OURS, -nostdlib on bare metal) and with
 # the transcription (-DBENCH_PORT, the target's libm: newlib nano on ARM, glibc static on
 # PowerPC and RISC-V), both compiled with the same flags (-O2 -ffp-contract=off). Each image
 # runs once under QEMU with -singlestep -d exec,nochain -D LOG (one log line per executed
@@ -26,11 +27,19 @@ start=$SECONDS
 inputs=${1:-16}
 out=target/cross/bench
 
-# ---- Libraries (as tests/cross/run.sh builds them); the port needs newlib's libm ----------
+# ---- Libraries (as tests/cross/run.sh builds them; the port needs newlib's libm) ----------
 source tests/cross/debian_rust.sh
-install_missing "${CROSS_PACKAGES[@]}" libnewlib-arm-none-eabi
-build_cross_libraries "$out"
-build_m7_library "$out"
+install_missing "${CROSS_PACKAGES[@]}"
+for name in m4f m7 ppc leon3 riscv64; do
+    mkdir -p "$out/$name"
+    configure_cross "$name" "build/cross/$name" "$out/$name/configure.log"
+    if ! cmake --build "build/cross/$name" -j2 --target sunsafepoint_cargo_build > "$out/$name/build.log" 2>&1; then
+        cat "$out/$name/build.log"
+        echo "FAIL $name: the library does not build"
+        exit 1
+    fi
+    cp "$(cross_library "$name")" "$out/$name/"
+done
 build_done=$SECONDS
 
 # ---- Inputs: the first INPUTS of each branch of the x86-64 benchmarks, drawn on the host ----
@@ -46,7 +55,8 @@ cortex_m=(-mthumb -mfloat-abi=hard c_tests/cross/cortex_m.c examples/bare-metal/
     "${bare[@]}")
 m4f=(-mcpu=cortex-m4 -mfpu=fpv4-sp-d16 "${cortex_m[@]}")
 m7=(-mcpu=cortex-m7 -mfpu=fpv5-d16 "${cortex_m[@]}")
-leon3=(-m32 -mcpu=leon3 -fno-pie -no-pie -static -T c_tests/cross/leon3.ld c_tests/cross/leon3.c "${bare[@]}")
+leon3=(-m32 -mcpu=leon3 -fno-pie -no-pie -static -Ic_tests/boards/leon3 -T c_tests/boards/leon3/leon3.ld c_tests/cross/leon3.c
+    c_tests/boards/leon3/start.c "${bare[@]}")
 hosted=(-static -Wl,--gc-sections c_tests/cross/hosted.c)
 # newlib nano's libm (and the libc members it needs) for the port on the Cortex-M; no start files.
 newlib=(--specs=nano.specs -nostartfiles)

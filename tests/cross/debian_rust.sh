@@ -1,6 +1,7 @@
 # Sourced by tests/cross/run.sh, benches/cross/run.sh and tests/windows/build.sh: Debian's
 # packages and Debian's Rust toolchain (rustc-web, with the standard library's source for
-# -Zbuild-std=core), which builds the C library for targets rustup's toolchain here lacks.
+# -Zbuild-std=core), which builds the C library for targets rustup's toolchain here lacks,
+# and the five processors of the cross test, configured through CMake.
 
 # install_missing PACKAGE...: installs those not installed yet (apt-get,
 # --no-install-recommends: with recommends, these packages together do not resolve).
@@ -22,50 +23,62 @@ install_missing() {
 # and the target directory.
 debian_cargo() {
     env -u RUSTFLAGS -u CARGO_ENCODED_RUSTFLAGS PATH="/usr/bin:$PATH" RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 \
-        CARGO_TARGET_POWERPC_UNKNOWN_LINUX_GNU_LINKER=powerpc-linux-gnu-gcc \
-        CARGO_TARGET_RISCV64GC_UNKNOWN_LINUX_GNU_LINKER=riscv64-linux-gnu-gcc \
         CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc \
         /usr/bin/cargo build --release --locked --quiet -p sunsafepoint-capi -Zbuild-std=core "$@"
 }
 
-# The packages the five processors of tests/cross need. The static PowerPC and RISC-V
-# programs need the cross C libraries (libc6-dev-*-cross, only recommended by the compilers).
-CROSS_PACKAGES=(rustc-web cargo-web rust-web-src gcc-arm-none-eabi gcc-powerpc-linux-gnu libc6-dev-powerpc-cross
-    gcc-riscv64-linux-gnu libc6-dev-riscv64-cross gcc-sparc64-linux-gnu qemu-user qemu-system-arm qemu-system-sparc)
+# The packages the five processors of tests/cross need (the memo checks on the Cortex-M
+# boards link newlib's semihosting C library, libnewlib-arm-none-eabi; the PowerPC and
+# RISC-V programs the cross C libraries, only recommended by the compilers).
+CROSS_PACKAGES=(rustc-web cargo-web rust-web-src gcc-arm-none-eabi libnewlib-arm-none-eabi gcc-powerpc-linux-gnu
+    libc6-dev-powerpc-cross gcc-riscv64-linux-gnu libc6-dev-riscv64-cross gcc-sparc64-linux-gnu qemu-user qemu-system-arm
+    qemu-system-sparc)
 
-# build_cross_libraries OUT: the library for the Cortex-M4F, PowerPC, LEON3 and RISC-V, in
-# target/cross, each archive copied to OUT/{m4f,ppc,leon3,riscv64}/ (the Cortex-M7 build
-# shares the M4F's triple and output path, so callers build it after this and copy it at
-# once). The build log is OUT/cargo.log; a failure prints it and returns non-zero.
-build_cross_libraries() {
-    local out=$1 pair
-    mkdir -p "$out"
-    echo "building the cross libraries ($(/usr/bin/rustc --version))"
-    # Bare-metal targets have no dynamic linking: rustc drops the cdylib there, with a warning.
-    if ! CARGO_TARGET_SPARC_UNKNOWN_NONE_ELF_RUSTFLAGS="-C target-cpu=leon3" debian_cargo --target-dir target/cross \
-        --target thumbv7em-none-eabihf --target powerpc-unknown-linux-gnu \
-        --target sparc-unknown-none-elf --target riscv64gc-unknown-linux-gnu > "$out/cargo.log" 2>&1; then
-        cat "$out/cargo.log"
-        echo "FAIL: the cross builds failed"
-        return 1
-    fi
-    for pair in m4f:thumbv7em-none-eabihf ppc:powerpc-unknown-linux-gnu leon3:sparc-unknown-none-elf \
-        riscv64:riscv64gc-unknown-linux-gnu; do
-        mkdir -p "$out/${pair%%:*}"
-        cp "target/cross/${pair#*:}/release/libsunsafepoint.a" "$out/${pair%%:*}/"
+# The five processors, one line each: name, toolchain file (cmake/toolchains/NAME.cmake),
+# test board (c_tests/boards/; - for a Linux target, whose toolchain file names the
+# emulator), cargo target directory under target/, the Rust target CMake is to derive, and
+# the objdump mnemonics (extended regexes) of the square root and the fused multiply-add the
+# update is to use (- where the processor has none, or build.rs is not to use it). Two cargo
+# target directories, so that two builds can run at once (cargo builds one at a time in
+# each); the M4F and M7 share a triple but not codegen flags, so they take one each.
+CROSS_PROCESSORS=(
+    "m4f cortex-m4f mps2-an386 cross-a thumbv7em-none-eabihf - -"
+    "m7 cortex-m7 mps2-an500 cross-b thumbv7em-none-eabihf vsqrt\.f64 vfn?m[as]\.f64"
+    "ppc powerpc-linux-gnu - cross-a powerpc-unknown-linux-gnu - \bfn?m(add|sub)\b"
+    "leon3 leon3 leon3 cross-b sparc-unknown-none-elf \bfsqrtd\b -"
+    "riscv64 riscv64-linux-gnu - cross-b riscv64gc-unknown-linux-gnu fsqrt\.d fn?m(add|sub)\.d"
+)
+
+# cross_processor NAME: sets toolchain, board, cargo_dir, triple, sqrt_pattern, fma_pattern.
+cross_processor() {
+    local entry name
+    for entry in "${CROSS_PROCESSORS[@]}"; do
+        read -r name toolchain board cargo_dir triple sqrt_pattern fma_pattern <<< "$entry"
+        [ "$name" != "$1" ] || return 0
     done
+    echo "no processor $1" >&2
+    return 1
 }
 
-# build_m7_library OUT [LOG]: the Cortex-M7 library (double-precision FPU), copied to OUT/m7/.
-# (rustc warns that fp64 is not a known feature of the target, and passes it to LLVM.)
-build_m7_library() {
-    local out=$1 log=${2:-$1/cargo-m7.log}
-    if ! CARGO_TARGET_THUMBV7EM_NONE_EABIHF_RUSTFLAGS="-C target-cpu=cortex-m7 -C target-feature=+fp64" \
-        debian_cargo --target-dir target/cross --target thumbv7em-none-eabihf > "$log" 2>&1; then
+# configure_cross NAME BUILD_DIR LOG [CMAKE_ARG...]: configures the project for processor
+# NAME as an integrator would: its toolchain file, its test board, Debian's cargo (whose
+# rustc has the standard library's source for -Zbuild-std=core), a release build.
+configure_cross() {
+    local name=$1 dir=$2 log=$3 board_arg=()
+    shift 3
+    cross_processor "$name"
+    [ "$board" = - ] || board_arg=(-DSUNSAFEPOINT_TEST_BOARD="$board")
+    if ! cmake -S . -B "$dir" -DCMAKE_TOOLCHAIN_FILE="cmake/toolchains/$toolchain.cmake" "${board_arg[@]}" \
+        -DCMAKE_BUILD_TYPE=Release -DSUNSAFEPOINT_CARGO=/usr/bin/cargo -DSUNSAFEPOINT_CARGO_TARGET_DIR="$PWD/target/$cargo_dir" \
+        "$@" > "$log" 2>&1; then
         cat "$log"
-        echo "FAIL: the Cortex-M7 build failed"
+        echo "FAIL $name: cmake -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/$toolchain.cmake does not configure"
         return 1
     fi
-    mkdir -p "$out/m7"
-    cp target/cross/thumbv7em-none-eabihf/release/libsunsafepoint.a "$out/m7/"
+}
+
+# cross_library NAME: the path of processor NAME's libsunsafepoint.a, once built.
+cross_library() {
+    cross_processor "$1"
+    echo "target/$cargo_dir/$triple/release/libsunsafepoint.a"
 }

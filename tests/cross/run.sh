@@ -31,36 +31,16 @@ source tests/cross/debian_rust.sh
 install_missing "${CROSS_PACKAGES[@]}"
 mkdir -p "$out"
 
-# name toolchain board cargo-dir triple square-root-pattern fma-pattern (objdump mnemonics,
-# extended regexes; - where the processor has none or build.rs is not to use it). Two cargo
-# target directories, one per build lane: cargo builds one at a time in each, and the M4F
-# and M7 share a triple but not codegen flags.
-processors=(
-    "m4f cortex-m4f mps2-an386 cross-a thumbv7em-none-eabihf - -"
-    "m7 cortex-m7 mps2-an500 cross-b thumbv7em-none-eabihf vsqrt\.f64 vfn?m[as]\.f64"
-    "ppc powerpc-linux-gnu - cross-a powerpc-unknown-linux-gnu - \bfn?m(add|sub)\b"
-    "leon3 leon3 leon3 cross-b sparc-unknown-none-elf \bfsqrtd\b -"
-    "riscv64 riscv64-linux-gnu - cross-b riscv64gc-unknown-linux-gnu fsqrt\.d fn?m(add|sub)\.d"
-)
+names=(m4f m7 ppc leon3 riscv64) # CROSS_PROCESSORS of debian_rust.sh
 
 # ---- The reference: the cross check built for the host ------------------------------------
 cmake -S . -B "$builds/host" -DCMAKE_BUILD_TYPE=Release -DSUNSAFEPOINT_CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$PWD/target}" \
     > "$out/host-configure.log" 2>&1 || { cat "$out/host-configure.log"; echo "FAIL: the host build does not configure"; exit 1; }
 
-# ---- Configure every processor, then build in two lanes --------------------------------------
-# (Debian's cargo: its rustc has the standard library's source for -Zbuild-std=core.)
+# ---- Configure every processor, then build in two lanes (one per cargo target directory) ----
 failed=0
-for entry in "${processors[@]}"; do
-    read -r name toolchain board dir _ <<< "$entry"
-    board_arg=()
-    [ "$board" = - ] || board_arg=(-DSUNSAFEPOINT_TEST_BOARD="$board")
-    if ! cmake -S . -B "$builds/$name" -DCMAKE_TOOLCHAIN_FILE="cmake/toolchains/$toolchain.cmake" "${board_arg[@]}" \
-        -DCMAKE_BUILD_TYPE=Release -DSUNSAFEPOINT_CARGO=/usr/bin/cargo -DSUNSAFEPOINT_CARGO_TARGET_DIR="$PWD/target/$dir" \
-        -DSUNSAFEPOINT_CROSS_REFERENCE="$PWD/$out/host.txt" > "$out/$name-configure.log" 2>&1; then
-        cat "$out/$name-configure.log"
-        echo "FAIL $name: cmake -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/$toolchain.cmake does not configure"
-        exit 1
-    fi
+for name in "${names[@]}"; do
+    configure_cross "$name" "$builds/$name" "$out/$name-configure.log" -DSUNSAFEPOINT_CROSS_REFERENCE="$PWD/$out/host.txt"
 done
 echo "building the host reference and the five processors' libraries and tests ($(/usr/bin/rustc --version))"
 # lane NAME...: builds each, in turn, into $out/NAME-build.log; fails at the first that fails.
@@ -86,8 +66,8 @@ build_done=$SECONDS
 "$builds/host/c_tests/cross/cross_check" > "$out/host.txt"
 
 # ---- CTest on each target, and what the images use ----------------------------------------
-for entry in "${processors[@]}"; do
-    read -r name toolchain board dir triple sqrt_pattern fma_pattern <<< "$entry"
+for name in "${names[@]}"; do
+    cross_processor "$name"
     t=$SECONDS
     derived=$(sed -n 's/^-- sunsafepoint: Rust target \([^,]*\),.*/\1/p' "$out/$name-configure.log")
     flags=$(sed -n 's/^-- sunsafepoint: Rust flags \(.*\)/\1/p' "$out/$name-configure.log")
@@ -121,13 +101,13 @@ for entry in "${processors[@]}"; do
             echo "FAIL $name: the update does not use the processor's ${check%%:*} ($pattern)"
         fi
     done
-    echo "    $(python3 tests/cross/library_text.py "$image.map" "target/$dir/$triple/release/libsunsafepoint.a" 2>&1)"
+    echo "    $(python3 tests/cross/library_text.py "$image.map" "$(cross_library "$name")" 2>&1)"
 done
 
 # ---- The bare-metal example (examples/bare-metal): a 10 Hz guidance loop on the M4F ----------
 t=$SECONDS
 example=target/bare-metal/guidance_loop.elf
-if SUNSAFEPOINT_LIB="target/cross-a/thumbv7em-none-eabihf/release/libsunsafepoint.a" bash examples/bare-metal/build.sh \
+if SUNSAFEPOINT_LIB="$(cross_library m4f)" bash examples/bare-metal/build.sh \
     > "$out/example-build.txt" 2>&1 &&
     timeout 120 qemu-system-arm -M mps2-an386 -nographic -monitor none -serial null -icount shift=4,sleep=off \
         -semihosting-config enable=on,target=native -kernel "$example" > "$out/example.txt" 2>&1 &&
