@@ -26,7 +26,10 @@ cd "$(dirname "$0")/../.."
 
 # The deliverable C: the header, and the Simulink glue that goes into a model. Then the
 # test programs. Not analysed: benches/c (a baseline that transcribes Basilisk's own
-# module, kept in Basilisk's shape so that the comparison is fair; not built by the tests)
+# module, kept in Basilisk's shape so that the comparison is fair; not built by the tests),
+# the test support that the memo checks include (tests/support/c, see the deviations list),
+# c_tests/support (its check against libm), and the QEMU boards' start code and runtime
+# (c_tests/boards) with the cross check (c_tests/cross), which are no deliverable
 # and c_tests/abi/cxx_program.cpp (C++, outside MISRA C). c_tests/abi/layout_basilisk.c is
 # analysed on its own: it includes Basilisk's payload headers, whose typedefs carry our
 # header's names on purpose (the layout comparison), which would otherwise show as
