@@ -81,7 +81,9 @@ for name in "${names[@]}"; do
         result=FAIL
         failed=1
     fi
-    printf '%s %-8s %s: %s [%d s]\n' "$result" "$name" "$toolchain.cmake${board/#-/}" \
+    setup="cmake/toolchains/$toolchain.cmake"
+    [ "$board" = - ] || setup+=", SUNSAFEPOINT_TEST_BOARD=$board"
+    printf '%s %-8s %s: %s [%d s]\n' "$result" "$name" "$setup" \
         "$(grep -E '^[0-9]+% tests passed' "$out/$name-ctest.log" || echo "ctest did not finish")" $((SECONDS - t))
     echo "    Rust target $derived (expected $triple), flags $flags"
     echo "    cross.bit_identity: $(grep -h -m1 -E 'cases bit-identical|differs from the host' \

@@ -7,6 +7,7 @@
 #include <stdarg.h>
 #include <stdint.h>
 
+#include "../command_line.h"
 #include "apbuart.h"
 #include "stdio.h"
 #include "string.h"
@@ -25,15 +26,7 @@ int sunsafepoint_test_main(int argc, char **argv);
 
 int main(void) {
     static char *argv[MAX_ARGS + 1];
-    char *p = __command_line;
-    int argc = 0;
-    while (*p != '\0' && argc < MAX_ARGS) {
-        while (*p == ' ') *p++ = '\0';
-        if (*p == '\0') break;
-        argv[argc++] = p;
-        while (*p != '\0' && *p != ' ') p++;
-    }
-    argv[argc] = NULL;
+    int argc = split_command_line(__command_line, argv, MAX_ARGS);
     return sunsafepoint_test_main(argc, argv);
 }
 

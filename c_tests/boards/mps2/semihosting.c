@@ -8,6 +8,8 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include "../command_line.h"
+
 #define SYS_GET_CMDLINE 0x15u
 #define MAX_ARGS 8
 
@@ -28,21 +30,14 @@ int main(void) {
         char *buffer;
         uintptr_t length;
     } block = {line, sizeof line - 1};
-    char *p = line;
-    int argc = 0, status;
+    int argc, status;
 
     initialise_monitor_handles();
     if (semihosting(SYS_GET_CMDLINE, &block) != 0u) {
         block.length = 0;
     }
     line[block.length] = '\0';
-    while (*p != '\0' && argc < MAX_ARGS) {
-        while (*p == ' ') *p++ = '\0';
-        if (*p == '\0') break;
-        argv[argc++] = p;
-        while (*p != '\0' && *p != ' ') p++;
-    }
-    argv[argc] = NULL;
+    argc = split_command_line(line, argv, MAX_ARGS);
     status = sunsafepoint_test_main(argc, argv);
     return fflush(stdout) == 0 && fflush(stderr) == 0 ? status : 1;
 }
