@@ -1,6 +1,7 @@
 /* The platform layer for Linux (the x86-64 host, and the static PowerPC and RISC-V programs
  * run by qemu-user): standard output through the C library. No maths from it.
- * Usage: cross_check [CASE]   dumps case CASE's inputs and outputs as well. */
+ * Usage: cross_check [CASE]   dumps case CASE's inputs and outputs as well.
+ * Verifies: SSP-ACC-1, SSP-POL-1 */
 #include <stdio.h>
 #include <stdlib.h>
 

@@ -3,7 +3,8 @@
  * place): over every binade of each domain, the edges and the special values, each function
  * within its bound in units in the last place (ulp) of libm's result. The memo checks need
  * 1e-12 absolute on values below 4; these bounds are some 10^3 times tighter. Host only:
- * it is the reference that the targets lack. */
+ * it is the reference that the targets lack.
+ * Verifies: SSP-ACC-1 (the memo checks' expected values are as accurate as they need) */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
