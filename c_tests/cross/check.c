@@ -1,4 +1,5 @@
-/* The cross test: one C program, built for the x86-64 host and for each target of run.sh.
+/* The cross test: one C program, built for the x86-64 host and for each target of
+ * tests/cross/run.sh (c_tests/cross/CMakeLists.txt).
  *
  * 1. The memo checks 1-7 (c_tests/memo/check*.c) through both update entry points, with the
  *    memo's 1e-12 absolute tolerance per component, without libm: the expected values are
@@ -10,8 +11,9 @@
  *    it prints the case number and a 64-bit FNV-1a hash of every status and every output
  *    and config value (bit patterns as uint64 values, so byte order does not matter), and
  *    checks on the spot the status rule: a refused update left the output and the config
- *    untouched, and a non-finite sun heading gave the no-sun guidance. run.sh compares the
- *    target's lines with the host's: every bit must be the same.
+ *    untouched, and a non-finite sun heading gave the no-sun guidance. cross.bit_identity
+ *    (bit_identity.cmake) compares the target's lines with the host's: every bit must be
+ *    the same.
  * 3. A summary: the status and branch counts (each must be non-zero, so the set keeps
  *    covering every status and branch) and a hash of all case hashes.
  *

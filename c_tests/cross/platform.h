@@ -1,6 +1,7 @@
 /* What the cross test (check.c) needs from the machine it runs on: a way to write text.
- * hosted.c (Linux: the x86-64 host, PowerPC, RISC-V), cortex_m.c (semihosting) and leon3.c
- * (APBUART) provide it, and call cross_test_main. */
+ * hosted.c (Linux: the x86-64 host, PowerPC, RISC-V), cortex_m.c (semihosting, over the
+ * bare-metal example's start code) and leon3.c (APBUART, over the LEON3 test board's start
+ * code) provide it, and call cross_test_main. */
 #ifndef CROSS_PLATFORM_H
 #define CROSS_PLATFORM_H
 
@@ -8,7 +9,8 @@
 void platform_write(const char *text);
 
 /* Writes x in decimal (%.17g) where a C library is at hand; nothing on bare metal. Used only
- * by the verbose dump of one case, which run.sh asks of the host program. */
+ * by the verbose dump of one case, which tests/cross/run.sh asks of the host program for the
+ * first case a target gets wrong. */
 void platform_write_decimal(double x);
 
 /* Runs the memo checks and the cases; returns the number of failures. With verbose_case >=

@@ -2,23 +2,21 @@
 # Builds the bare-metal example, a 10 Hz guidance loop for a Cortex-M4F (main.c, startup.c,
 # link.ld), into target/bare-metal/guidance_loop.elf, and prints the QEMU command that runs
 # it. The library comes from SUNSAFEPOINT_LIB if set (tests/cross/run.sh passes the one it
-# built), else from rustup's thumbv7em-none-eabihf target if installed
-# (`rustup target add thumbv7em-none-eabihf`), else from Debian's Rust toolchain
-# (rustc-web, cargo-web, rust-web-src) with -Zbuild-std=core. Needs gcc-arm-none-eabi.
+# built), else from the project's CMake build under its Cortex-M4F toolchain file
+# (cmake/toolchains/cortex-m4f.cmake, into build/bare-metal), which derives the Rust target
+# and takes `core` from rustup's thumbv7em-none-eabihf target if installed
+# (`rustup target add thumbv7em-none-eabihf`), else builds it from the standard library's
+# source (Debian's rustc-web, cargo-web, rust-web-src: SUNSAFEPOINT_CARGO=/usr/bin/cargo in
+# the environment). Needs gcc-arm-none-eabi.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out=target/bare-metal
 lib=${SUNSAFEPOINT_LIB:-}
 if [ -z "$lib" ]; then
-    if rustup target list --installed 2> /dev/null | grep -qx thumbv7em-none-eabihf; then
-        cargo build --release --locked -p sunsafepoint-capi --target thumbv7em-none-eabihf
-        lib=target/thumbv7em-none-eabihf/release/libsunsafepoint.a
-    else
-        env -u RUSTFLAGS -u CARGO_TARGET_THUMBV7EM_NONE_EABIHF_RUSTFLAGS PATH="/usr/bin:$PATH" RUSTC=/usr/bin/rustc \
-            RUSTC_BOOTSTRAP=1 /usr/bin/cargo build --release --locked -p sunsafepoint-capi \
-            --target thumbv7em-none-eabihf -Zbuild-std=core --target-dir target/cross
-        lib=target/cross/thumbv7em-none-eabihf/release/libsunsafepoint.a
-    fi
+    cmake -S . -B build/bare-metal -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/cortex-m4f.cmake -DCMAKE_BUILD_TYPE=Release \
+        -DBUILD_TESTING=OFF > /dev/null
+    cmake --build build/bare-metal --target sunsafepoint_cargo_build
+    lib=build/bare-metal/cargo/thumbv7em-none-eabihf/release/libsunsafepoint.a
 fi
 mkdir -p "$out"
 arm-none-eabi-gcc -std=c99 -O2 -Wall -Wextra -Werror -ffp-contract=off -mcpu=cortex-m4 -mthumb -mfloat-abi=hard \

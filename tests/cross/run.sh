@@ -90,6 +90,13 @@ for name in "${names[@]}"; do
         "$builds/$name/Testing/Temporary/LastTest.log" || echo "no result")"
     if [ "$result" = FAIL ]; then
         grep -E "^FAIL|Failed|\*\*\*" "$out/$name-ctest.log" | head -8 | sed 's/^/    /' || true
+        # The first case that differs, as the host computes it (inputs, expected outputs).
+        line=$(sed -n "s/.*differs from the host's at line \([0-9][0-9]*\).*/\1/p" "$out/$name-ctest.log" | head -n 1)
+        index=$([ -z "$line" ] || sed -n "${line}p" "$out/host.txt" | sed -n 's/^\([0-9][0-9]*\) .*/\1/p')
+        if [ -n "$index" ]; then
+            echo "    case $index on the host (inputs, expected outputs):"
+            "$builds/host/c_tests/cross/cross_check" "$index" | sed -n "/^case $index /,/^$index /p" | sed 's/^/    /' || true
+        fi
     fi
     image="$builds/$name/c_tests/cross/cross_check"
     objdump="$(sed -n 's/^CMAKE_OBJDUMP:FILEPATH=//p' "$builds/$name/CMakeCache.txt")"
