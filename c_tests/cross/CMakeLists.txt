@@ -35,4 +35,5 @@ elseif(SUNSAFEPOINT_CROSS_REFERENCE)
     COMMAND "${CMAKE_COMMAND}" "-DEMULATOR=${_emulator}" "-DPROGRAM=$<TARGET_FILE:cross_check>"
             "-DREFERENCE=${SUNSAFEPOINT_CROSS_REFERENCE}" "-DOUTPUT=$<TARGET_FILE:cross_check>.out"
             -P "${CMAKE_CURRENT_SOURCE_DIR}/bit_identity.cmake")
+  set_tests_properties(cross.bit_identity PROPERTIES TIMEOUT 600)
 endif()

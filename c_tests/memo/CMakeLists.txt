@@ -27,7 +27,8 @@ foreach(check IN LISTS SUNSAFEPOINT_MEMO_CHECKS SUNSAFEPOINT_POLICY_CHECKS)
   endif()
   foreach(wiring imu nav)
     add_test(NAME ${_group}.${check}.${wiring} COMMAND ${check} ${wiring})
-    set_tests_properties(${_group}.${check}.${wiring} PROPERTIES LABELS c_tests)
+    # A time limit: a bare-metal image that hangs keeps its emulator running.
+    set_tests_properties(${_group}.${check}.${wiring} PROPERTIES LABELS c_tests TIMEOUT 300)
     if(SUNSAFEPOINT_SANITIZE)
       set_tests_properties(${_group}.${check}.${wiring} PROPERTIES ENVIRONMENT
         "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
