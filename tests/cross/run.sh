@@ -16,8 +16,9 @@
 # reachable from an exported function (capi/runtime). Then, per processor, the derived Rust
 # target, that the update uses the processor's square root and fused multiply-add where
 # build.rs is to find them, and the library's share of the image; and the bare-metal example
-# (a 10 Hz guidance loop, examples/bare-metal) on the Cortex-M4F. One result line per
-# processor (and one for the example); the exit status is non-zero if any fails. Installs
+# (a 10 Hz guidance loop, examples/bare-metal) on the Cortex-M4F, and the integrator's
+# example (examples/integrator) on the PowerPC and the Cortex-M4F. One result line per
+# processor (and one per example); the exit status is non-zero if any fails. Installs
 # missing Debian packages (apt-get, --no-install-recommends). Needs cmake on PATH.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -127,6 +128,31 @@ else
     printf 'FAIL %-8s examples/bare-metal [%d s]\n' m4f $((SECONDS - t))
     tail -n 5 "$out/example-build.txt" "$out/example.txt" 2> /dev/null | sed 's/^/    /'
 fi
+
+# ---- The integrator's example (examples/integrator) on one Linux and one bare-metal processor --
+# A mission's two apps under the processor's toolchain file, taking the library by
+# add_subdirectory and by find_package of a cross install, bit for bit as on the host; the
+# install refused under another processor's toolchain file. The cargo builds are the ones above.
+# integrator NAME OTHER_TOOLCHAIN RUNNER...
+integrator() {
+    local name=$1 other=$2
+    shift 2
+    cross_processor "$name"
+    t=$SECONDS
+    if SUNSAFEPOINT_CARGO=/usr/bin/cargo SUNSAFEPOINT_CARGO_TARGET_DIR="$PWD/target/$cargo_dir" \
+        bash examples/integrator/run.sh "$name" "cmake/toolchains/$toolchain.cmake" "cmake/toolchains/$other.cmake" \
+        "$@" > "$out/integrator-$name.txt" 2>&1; then
+        printf 'PASS %-8s examples/integrator: add_subdirectory and find_package bit-identical to the host, %s refused [%d s]\n' \
+            "$name" "$other" $((SECONDS - t))
+    else
+        failed=1
+        printf 'FAIL %-8s examples/integrator [%d s]\n' "$name" $((SECONDS - t))
+        grep -E "^FAIL" "$out/integrator-$name.txt" | head -5 | sed 's/^/    /' || tail -n 5 "$out/integrator-$name.txt" | sed 's/^/    /'
+    fi
+}
+integrator ppc cortex-m4f qemu-ppc -L /usr/powerpc-linux-gnu
+integrator m4f cortex-m7 qemu-system-arm -M mps2-an386 -nographic -monitor none -serial null \
+    -semihosting-config enable=on,target=native -kernel
 
 # ---- The tree -----------------------------------------------------------------------------
 if [ -n "$lock_before" ] && [ "$(git hash-object Cargo.lock)" != "$lock_before" ]; then
