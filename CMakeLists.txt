@@ -26,6 +26,11 @@ file(GLOB_RECURSE _sunsafepoint_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURC
      "${CMAKE_CURRENT_SOURCE_DIR}/capi/src/*.rs" "${CMAKE_CURRENT_SOURCE_DIR}/capi/ffi/src/*.rs"
      "${CMAKE_CURRENT_SOURCE_DIR}/capi/runtime/src/*.rs")
 
+# Under make, cargo takes its jobs from make's job server, so that `-j` bounds it.
+set(_sunsafepoint_job_server "")
+if(CMAKE_VERSION VERSION_GREATER_EQUAL 3.28)
+  set(_sunsafepoint_job_server JOB_SERVER_AWARE ON)
+endif()
 add_custom_command(
   OUTPUT "${SUNSAFEPOINT_STATIC_LIB}" ${_sunsafepoint_shared_files} ${SUNSAFEPOINT_IMPLIB}
   COMMAND "${CMAKE_COMMAND}" -E env ${_sunsafepoint_cargo_env}
@@ -41,7 +46,8 @@ add_custom_command(
           "${CMAKE_CURRENT_SOURCE_DIR}/capi/runtime/Cargo.toml"
   COMMENT "Building the sunsafepoint Rust library for ${SUNSAFEPOINT_TRIPLE} with cargo"
   VERBATIM
-  USES_TERMINAL)
+  USES_TERMINAL
+  ${_sunsafepoint_job_server})
 add_custom_target(sunsafepoint_cargo_build ALL
   DEPENDS "${SUNSAFEPOINT_STATIC_LIB}" ${_sunsafepoint_shared_files})
 

@@ -73,39 +73,56 @@ if(NOT _fmu_platform3)
 endif()
 
 # ---- The Windows x86-64 half ------------------------------------------------------------
-# The library for x86_64-pc-windows-gnu comes from Debian's Rust (rustc-web with its standard
-# library's source, for -Zbuild-std=core; tests/cross/debian_rust.sh), linked by MinGW-w64;
-# its target directory is the one tests/windows/build.sh uses, so the two builds share it.
+# The library for Windows comes from this project built again, as an integrator's cross build
+# would (docs/integration.md, "In your cross build"): a sub-build under
+# cmake/toolchains/x86_64-w64-mingw32.cmake whose C compiler makes the Rust target
+# x86_64-pc-windows-gnu, with Debian's cargo (its rustc builds `core` from the standard
+# library's source, -Zbuild-std=core). Only its library target is built, in the cargo target
+# directory <this build's>/windows, which tests/windows/build.sh uses too. The sub-build runs
+# at every build and its own dependencies decide whether cargo runs (a no-op when current).
 find_program(SUNSAFEPOINT_MINGW_CC x86_64-w64-mingw32-gcc)
-set(SUNSAFEPOINT_WINDOWS_CARGO /usr/bin/cargo CACHE FILEPATH "Debian's cargo, for the FMUs' Windows binaries")
-set(SUNSAFEPOINT_WINDOWS_RUSTC /usr/bin/rustc CACHE FILEPATH "Debian's rustc, for the FMUs' Windows binaries")
+set(SUNSAFEPOINT_WINDOWS_CARGO /usr/bin/cargo CACHE FILEPATH
+    "Debian's cargo (with the rustc beside it), for the FMUs' Windows binaries")
+get_filename_component(_fmu_windows_rustc "${SUNSAFEPOINT_WINDOWS_CARGO}" DIRECTORY)
+set(_fmu_windows_rustc "${_fmu_windows_rustc}/rustc")
 set(_fmu_windows OFF)
 if(NOT SUNSAFEPOINT_MINGW_CC OR NOT EXISTS "${SUNSAFEPOINT_MINGW_CC}")
   message(STATUS "sunsafepoint FMU: no x86_64-w64-mingw32-gcc: the FMUs hold the ${_fmu_platform3} binary only "
                  "(apt-get install gcc-mingw-w64-x86-64 rustc-web cargo-web rust-web-src for x86_64-windows)")
-elseif(NOT EXISTS "${SUNSAFEPOINT_WINDOWS_CARGO}" OR NOT EXISTS "${SUNSAFEPOINT_WINDOWS_RUSTC}")
-  message(STATUS "sunsafepoint FMU: no ${SUNSAFEPOINT_WINDOWS_CARGO} or ${SUNSAFEPOINT_WINDOWS_RUSTC}: the FMUs hold "
+elseif(NOT EXISTS "${SUNSAFEPOINT_WINDOWS_CARGO}" OR NOT EXISTS "${_fmu_windows_rustc}")
+  message(STATUS "sunsafepoint FMU: no ${SUNSAFEPOINT_WINDOWS_CARGO} or ${_fmu_windows_rustc}: the FMUs hold "
                  "the ${_fmu_platform3} binary only (apt-get install rustc-web cargo-web rust-web-src for x86_64-windows)")
 else()
   set(_fmu_windows ON)
   message(STATUS "sunsafepoint FMU: Windows x86-64 binaries with ${SUNSAFEPOINT_MINGW_CC} and ${SUNSAFEPOINT_WINDOWS_CARGO}")
-  set(_fmu_windows_triple x86_64-pc-windows-gnu)
   set(_fmu_windows_target_dir "${SUNSAFEPOINT_CARGO_TARGET_DIR}/windows")
-  set(_fmu_windows_library "${_fmu_windows_target_dir}/${_fmu_windows_triple}/release/libsunsafepoint.a")
-  add_custom_command(
-    OUTPUT "${_fmu_windows_library}"
-    COMMAND "${CMAKE_COMMAND}" -E env --unset=RUSTFLAGS --unset=CARGO_ENCODED_RUSTFLAGS
-            "RUSTC=${SUNSAFEPOINT_WINDOWS_RUSTC}" RUSTC_BOOTSTRAP=1
-            "CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=${SUNSAFEPOINT_MINGW_CC}"
-            "${SUNSAFEPOINT_WINDOWS_CARGO}" build --release --locked --quiet --package sunsafepoint-capi
-            -Zbuild-std=core --target ${_fmu_windows_triple}
-            --manifest-path "${PROJECT_SOURCE_DIR}/Cargo.toml" --target-dir "${_fmu_windows_target_dir}"
-    DEPENDS ${_sunsafepoint_sources} "${PROJECT_SOURCE_DIR}/Cargo.toml" "${PROJECT_SOURCE_DIR}/Cargo.lock"
-            "${PROJECT_SOURCE_DIR}/capi/Cargo.toml" "${PROJECT_SOURCE_DIR}/capi/build.rs"
-    COMMENT "Building the sunsafepoint library for ${_fmu_windows_triple} with Debian's cargo"
-    VERBATIM USES_TERMINAL)
-  # One target owns the command, so that the two FMUs never run it at once.
-  add_custom_target(sunsafepoint_windows_library DEPENDS "${_fmu_windows_library}")
+  set(_fmu_windows_library "${_fmu_windows_target_dir}/x86_64-pc-windows-gnu/release/libsunsafepoint.a")
+  set(_fmu_windows_build "${CMAKE_CURRENT_BINARY_DIR}/windows")
+  include(ExternalProject)
+  if(POLICY CMP0225)
+    cmake_policy(SET CMP0225 NEW)
+  endif()
+  # Under make, the sub-build's make and its cargo take job slots from this build's.
+  set(_fmu_windows_job_server "")
+  if(CMAKE_VERSION VERSION_GREATER_EQUAL 3.28)
+    set(_fmu_windows_job_server BUILD_JOB_SERVER_AWARE ON)
+  endif()
+  # One target owns the sub-build, so that the two FMUs never run it at once.
+  ExternalProject_Add(sunsafepoint_windows_library
+    SOURCE_DIR "${PROJECT_SOURCE_DIR}"
+    BINARY_DIR "${_fmu_windows_build}"
+    CMAKE_ARGS "-DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/toolchains/x86_64-w64-mingw32.cmake"
+               -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DSUNSAFEPOINT_INSTALL=OFF
+               "-DSUNSAFEPOINT_CARGO=${SUNSAFEPOINT_WINDOWS_CARGO}" -DSUNSAFEPOINT_CARGO_PROFILE=release
+               "-DSUNSAFEPOINT_CARGO_TARGET_DIR=${_fmu_windows_target_dir}"
+               "-DSUNSAFEPOINT_HARDWARE_MATH=${SUNSAFEPOINT_HARDWARE_MATH}"
+    BUILD_COMMAND "${CMAKE_COMMAND}" --build "${_fmu_windows_build}" --target sunsafepoint_cargo_build
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS ON
+    BUILD_BYPRODUCTS "${_fmu_windows_library}"
+    ${_fmu_windows_job_server}
+    USES_TERMINAL_CONFIGURE ON
+    USES_TERMINAL_BUILD ON)
 endif()
 
 set(_fmu_sources sunsafepoint_fmu_core.c)

@@ -1,7 +1,8 @@
-# Sourced by tests/cross/run.sh, benches/cross/run.sh and tests/windows/build.sh: Debian's
-# packages and Debian's Rust toolchain (rustc-web, with the standard library's source for
-# -Zbuild-std=core), which builds the C library for targets rustup's toolchain here lacks,
-# and the five processors of the cross test, configured through CMake.
+# Sourced by tests/cross/run.sh, benches/cross/run.sh, tests/windows/build.sh and run.sh, and
+# .ci/test-all.sh: Debian's packages, among them Debian's Rust toolchain (rustc-web, with the
+# standard library's source for -Zbuild-std=core), which the CMake cross builds use for
+# targets rustup's toolchain here lacks, and the five processors of the cross test,
+# configured through CMake.
 
 # install_missing PACKAGE...: installs those not installed yet (apt-get,
 # --no-install-recommends: with recommends, these packages together do not resolve).
@@ -15,16 +16,6 @@ install_missing() {
     if [ "$(id -u)" -ne 0 ]; then sudo_if_needed="sudo"; fi
     $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get update -qq
     $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null
-}
-
-# debian_cargo ARG...: `cargo build --release` of the C library with Debian's cargo and rustc
-# (rustup's come first on PATH). Per-target flags go through CARGO_TARGET_<TRIPLE>_RUSTFLAGS
-# in the caller's environment (RUSTFLAGS would override them); the caller names the target
-# and the target directory.
-debian_cargo() {
-    env -u RUSTFLAGS -u CARGO_ENCODED_RUSTFLAGS PATH="/usr/bin:$PATH" RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 \
-        CARGO_TARGET_X86_64_PC_WINDOWS_GNU_LINKER=x86_64-w64-mingw32-gcc \
-        /usr/bin/cargo build --release --locked --quiet -p sunsafepoint-capi -Zbuild-std=core "$@"
 }
 
 # The packages the five processors of tests/cross need (the memo checks on the Cortex-M

@@ -7,8 +7,10 @@
 #                               (default build/test; if the variable is set, the FMUs must be
 #                               there, else their part is skipped when there are none)
 #
-# 1. tests/windows/build.sh builds the Windows library (target/windows/dist/: sunsafepoint.dll,
-#    its import libraries libsunsafepoint.dll.a and sunsafepoint.dll.lib, libsunsafepoint.a).
+# 1. tests/windows/build.sh builds the Windows library with CMake under
+#    cmake/toolchains/x86_64-w64-mingw32.cmake (target/windows/dist/: sunsafepoint.dll, its
+#    import libraries libsunsafepoint.dll.a and sunsafepoint.dll.lib, libsunsafepoint.a); in
+#    the test command cargo finds it current, built by the FMUs' Windows half.
 # 2. The cross test program (c_tests/cross/check.c with c_tests/cross/hosted.c: the memo checks
 #    1-7 and 50,000 hashed cases) is linked with x86_64-w64-mingw32-gcc twice, against the
 #    static library and through the DLL's import library, run by wine64, and its output (CR
