@@ -1193,10 +1193,12 @@ def test_the_platform_folders_come_from_system_and_processor_and_windows_needs_m
                                  text=True).stdout
         return done.stdout, targets
 
-    out, targets = configure("arm", "-DCMAKE_SYSTEM_NAME=Linux", "-DCMAKE_SYSTEM_PROCESSOR=aarch64")
+    # A native build on that processor, as the project sees it (a cross build has no FMUs).
+    native = ("-DCMAKE_SYSTEM_NAME=Linux", "-DCMAKE_CROSSCOMPILING=OFF")
+    out, targets = configure("arm", *native, "-DCMAKE_SYSTEM_PROCESSOR=aarch64")
     assert "FMI 2.0 names no platform folder for aarch64; no sunsafepoint.fmu" in out
     assert "sunsafepoint_fmu3_binary" in targets and "sunsafepoint_fmu_binary" not in targets
-    out, targets = configure("riscv", "-DCMAKE_SYSTEM_NAME=Linux", "-DCMAKE_SYSTEM_PROCESSOR=riscv64")
+    out, targets = configure("riscv", *native, "-DCMAKE_SYSTEM_PROCESSOR=riscv64")
     assert "no FMU for Linux on riscv64" in out and "sunsafepoint_fmu3_binary" not in targets
     out, targets = configure("no-mingw", "-DSUNSAFEPOINT_MINGW_CC=/nonexistent/x86_64-w64-mingw32-gcc",
                              f"-DSUNSAFEPOINT_CARGO_TARGET_DIR={os.environ.get('CARGO_TARGET_DIR', ROOT / 'target')}")
