@@ -12,6 +12,8 @@
 //! This crate is pure, safe Rust (`no_std`, no `unsafe`, no C types):
 //! - [`guidance`]: the memo's equations, safe Rust over `nalgebra::Vector3`, and the input
 //!   policy (docs/input-policy.md).
+//! - `numerics` (private): the float toolbox under them (correctly rounded square roots,
+//!   exact products, the arctangent), each guarantee tested on its own.
 //! - [`SunSafePoint`]: the safe Rust API over the same core.
 //!
 //! The C ABI (`SunSafePoint_reset`, `SunSafePoint_update`, `SunSafePoint_updateNav`,
@@ -58,6 +60,7 @@
 
 pub mod api;
 pub mod guidance;
+mod numerics;
 
 pub use api::{SunSafePoint, UpdateOutput};
 pub use guidance::{Guidance, Parameters, ResetError, SunHeading, UpdateError};
