@@ -166,8 +166,9 @@ typedef struct {
    */
   double sunAngleErr;
   /**
-   * [-] Telemetry: unit eigen-axis of the last commanded attitude correction (zero after
-   * a sun heading exactly along `sHatBdyCmd`, where no axis is defined).
+   * [-] Telemetry: unit eigen-axis of the last commanded attitude correction. Zero after a
+   * sun heading exactly along `sHatBdyCmd` with `smallAngle` = 0, where no axis is
+   * defined; with `smallAngle` > 0 such a heading is aligned and the previous axis is kept.
    */
   double sunMnvrVec[3];
   /**
@@ -296,7 +297,8 @@ int32_t SunSafePoint_reset(SunSafePointConfig *config, uint64_t callTime);
  * fault handling.
  *
  * Refused, in this order: a NULL pointer (`SUNSAFEPOINT_STATUS_NULL_POINTER`) or one not
- * aligned to its type (`SUNSAFEPOINT_STATUS_MISALIGNED_POINTER`), each argument in turn;
+ * aligned to its type (`SUNSAFEPOINT_STATUS_MISALIGNED_POINTER`), the arguments in their
+ * order (config, sun message, rate message, output message), the first at fault named;
  * then a config not reset successfully, never or not since a failed reset
  * (`SUNSAFEPOINT_STATUS_NOT_RESET`); thresholds edited in place since the reset to invalid
  * values (`SUNSAFEPOINT_STATUS_INVALID_PARAMETER`: the tuning parameters take effect at the

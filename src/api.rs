@@ -122,8 +122,9 @@ impl SunSafePoint {
         self.sunAngleErr
     }
 
-    /// [-] Unit eigen-axis of the last commanded attitude correction (zero before any, and
-    /// after a sun heading exactly along the commanded axis).
+    /// [-] Unit eigen-axis of the last commanded attitude correction: zero before any, and
+    /// after a sun heading exactly along the commanded axis with `smallAngle` = 0; with
+    /// `smallAngle` > 0 such a heading is aligned, and the previous axis is kept.
     pub fn sunMnvrVec(&self) -> Vector3<f64> {
         self.sunMnvrVec
     }

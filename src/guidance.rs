@@ -288,9 +288,8 @@ pub fn update(module: &Module, sun: &Vector3<f64>, omega_BN_B: &Vector3<f64>) ->
 
     // §1.2.2: the heading is used only if it is finite and its norm exceeds minUnitMag
     // (strictly); otherwise the no-sun guidance, whichever the reason.
-    let result = match heading {
-        Some((s, n2, min_norm)) if sqrt(n2) > min_norm => {
-            let n = sqrt(n2);
+    let result = match heading.map(|(s, n2, min_norm)| (s, n2, sqrt(n2), min_norm)) {
+        Some((s, n2, n, min_norm)) if n > min_norm => {
             // A refusal of the axes comes after one of the body rate, as for any input.
             let attitude = attitude_error(module, &s, n, n2).map_err(|error| {
                 if all_finite(&[omega_BN_B]) {

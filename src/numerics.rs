@@ -133,10 +133,9 @@ pub(crate) fn pi_minus(x: f64) -> f64 {
 /// The low mantissa bits of 16 y/x + 2⁵² that hold the integer k (≤ 16 + rounding: 5 bits).
 const NEAREST_SIXTEENTH_MASK: u64 = 31;
 
-/// atan(k/16) for every k the 5 bits can hold, k = 0..=31, each as the sum of two doubles
-/// (from 50-digit arithmetic). Only k ≤ 16 occurs (y ≤ x); the rest spare the index a clamp.
-const ATAN_SIXTEENTHS: [(f64, f64); NEAREST_SIXTEENTH_MASK as usize + 1] = [
-    (0.0, 0.0),
+/// atan(k/16) for k = 1..=16 (entry k − 1), each as the sum of two doubles (from 50-digit
+/// arithmetic): the k that `atan_of_ratio` looks up (k = 0 needs no table).
+const ATAN_SIXTEENTHS: [(f64, f64); 16] = [
     (0.06241880999595735, -1.5490756308295046e-18),
     (0.12435499454676144, -3.1253241424539383e-18),
     (0.18534794999569476, 4.180692268843079e-18),
@@ -153,21 +152,6 @@ const ATAN_SIXTEENTHS: [(f64, f64); NEAREST_SIXTEENTH_MASK as usize + 1] = [
     (0.7188299996216245, -2.1478388444456983e-17),
     (0.7531512809621944, -2.4256934659182068e-17),
     (core::f64::consts::FRAC_PI_4, 3.061616997868383e-17),
-    (0.8156919233162234, -1.071456562778743e-17),
-    (0.844153986113171, -4.841337011934917e-17),
-    (0.870903457075653, -2.269823590747287e-17),
-    (0.8960553845713439, 2.923876285774305e-17),
-    (0.9197196053504169, -4.057439412852768e-17),
-    (0.9420000403794636, 5.4608374858466876e-17),
-    (0.9629943306809362, -3.9866605952107524e-18),
-    (0.982793723247329, 1.3903311031230998e-17),
-    (1.0014831356942346, 9.438308023545392e-17),
-    (1.0191413442663497, 1.0004018869366799e-17),
-    (1.0358412530088001, 3.194313981784504e-17),
-    (1.0516502125483738, -9.650564731467514e-17),
-    (1.0666303653157436, -5.956589637160375e-17),
-    (1.0808390005411683, -1.5676322511359073e-17),
-    (1.09432890732119, -5.490676155022364e-18),
 ];
 
 /// atan(y/x) for 0 ≤ y ≤ x, x > 0 (y a few ulps above x from rounding is fine), within
@@ -181,17 +165,19 @@ pub(crate) fn atan_of_ratio(y: f64, x: f64) -> f64 {
     // k is the integer nearest 16 y/x, read off the low bits of 16 y/x + 2⁵² (where doubles
     // are 1 apart, so the addition rounds to an integer) rather than by a float-to-integer
     // conversion, which Rust saturates at some cost. It is at most 16 for y ≤ x (1 + a few
-    // ulps); the table has an entry for every value of the bits, whatever the input.
+    // ulps).
     let q = y / x;
     let k = ((16.0 * q + TWO_POW_52).to_bits() & NEAREST_SIXTEENTH_MASK) as usize;
-    // For k = 0 (y/x < 1/32, the whole of the aligned branch) r is y/x itself, and the
-    // table's entry is zero.
+    // For k = 0 (y/x < 1/32, the whole of the aligned branch) r is y/x itself, and
+    // atan(0) = 0.
     if k == 0 {
         return atan_series(q);
     }
     let c = k as f64 * 0.0625;
     let r = (y - c * x) / (x + c * y);
-    let (hi, lo) = ATAN_SIXTEENTHS[k];
+    // k ≤ 16 here, so the clamp never acts: it only keeps the index provably in bounds
+    // (no panic path), whatever the bits.
+    let (hi, lo) = ATAN_SIXTEENTHS[(k - 1).min(ATAN_SIXTEENTHS.len() - 1)];
     hi + (lo + atan_series(r))
 }
 
@@ -447,9 +433,10 @@ pub(crate) mod tests {
     }
 
     /// Newton's square root (PowerPC) is correctly rounded: bit for bit the `libm` crate's on
-    /// random doubles of every exponent, on the hardest cases to round (roots a hair above or
-    /// below a midpoint between neighbouring doubles), next to powers of two and outside its
-    /// range; and its last step, `nearest_root`, picks the correctly rounded root from
+    /// random doubles in every binade of its range [2^-900, 2^900), on the hardest cases to
+    /// round (roots a hair above or below a midpoint between neighbouring doubles), within 3
+    /// ulps of every power of two (the edges of its range and of the fallback among them) and
+    /// on special values; and its last step, `nearest_root`, picks the correctly rounded root from
     /// either neighbour of it as from the root itself.
     // Verifies: SSP-FS-8
     #[test]
@@ -487,10 +474,14 @@ pub(crate) mod tests {
                 cases.push(mantissa as f64 * 2f64.powi(exponent + scale - 108));
             }
         }
-        for _ in 0..200_000 {
-            let bits = draw_bits(&mut state);
-            cases.push(f64::from_bits(bits & !(1 << 63)));
-            cases.push(f64::from_bits(bits >> 12));
+        // Random fractions in every binade of the range Newton's iteration computes, 224 each
+        // (the fallback's inputs are the edges below, not random draws).
+        let (first_binade, last_binade) =
+            (u64::from(NEWTON_SQRT_MIN_HIGH >> 20), u64::from(NEWTON_SQRT_MAX_HIGH >> 20));
+        for biased_exponent in first_binade..last_binade {
+            for _ in 0..224 {
+                cases.push(f64::from_bits(biased_exponent << 52 | draw_bits(&mut state) >> 12));
+            }
         }
         for e in -1074..1024 {
             let p = 2f64.powi(e);
@@ -515,7 +506,7 @@ pub(crate) mod tests {
                 assert_eq!(nearest_root(x, want).to_bits(), want.to_bits(), "√{x:e} from itself");
             }
         }
-        assert!(above > 400_000 && below > 400_000, "{above} {below}");
+        assert!(above > 600_000 && below > 600_000, "{above} {below}");
     }
 
     /// The high-word test of the two thresholds decides exactly as the plain comparison of

@@ -51,8 +51,9 @@ pub struct SunSafePointConfig {
     /// `[rad]` Telemetry: angle between the sun heading and `sHatBdyCmd` at the last update
     /// that had a sun heading.
     pub sunAngleErr: f64,
-    /// [-] Telemetry: unit eigen-axis of the last commanded attitude correction (zero after
-    /// a sun heading exactly along `sHatBdyCmd`, where no axis is defined).
+    /// [-] Telemetry: unit eigen-axis of the last commanded attitude correction. Zero after a
+    /// sun heading exactly along `sHatBdyCmd` with `smallAngle` = 0, where no axis is
+    /// defined; with `smallAngle` > 0 such a heading is aligned and the previous axis is kept.
     pub sunMnvrVec: [f64; 3],
     /// State owned by the module: `SUNSAFEPOINT_RESET_DONE` after a successful reset.
     pub resetState: u32,

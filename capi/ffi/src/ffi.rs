@@ -183,7 +183,8 @@ pub unsafe extern "C" fn SunSafePoint_reset(config: *mut SunSafePointConfig, cal
 /// fault handling.
 ///
 /// Refused, in this order: a NULL pointer (`SUNSAFEPOINT_STATUS_NULL_POINTER`) or one not
-/// aligned to its type (`SUNSAFEPOINT_STATUS_MISALIGNED_POINTER`), each argument in turn;
+/// aligned to its type (`SUNSAFEPOINT_STATUS_MISALIGNED_POINTER`), the arguments in their
+/// order (config, sun message, rate message, output message), the first at fault named;
 /// then a config not reset successfully, never or not since a failed reset
 /// (`SUNSAFEPOINT_STATUS_NOT_RESET`); thresholds edited in place since the reset to invalid
 /// values (`SUNSAFEPOINT_STATUS_INVALID_PARAMETER`: the tuning parameters take effect at the
@@ -302,12 +303,12 @@ unsafe fn update_with_rate<M>(
     attGuidanceOutMsg: *mut AttGuidMsgPayload,
 ) -> i32 {
     // 1. Every pointer checked before anything is read: all four at once, and one by one in
-    // the documented order only to name the first at fault.
-    if !(usable(imuInMsg) & usable(sunDirectionInMsg) & usable(attGuidanceOutMsg) & usable(config)) {
-        checked!(imuInMsg);
-        checked!(sunDirectionInMsg);
-        checked!(attGuidanceOutMsg);
+    // argument order (the documented order) only to name the first at fault.
+    if !(usable(config) & usable(sunDirectionInMsg) & usable(imuInMsg) & usable(attGuidanceOutMsg)) {
         checked!(config);
+        checked!(sunDirectionInMsg);
+        checked!(imuInMsg);
+        checked!(attGuidanceOutMsg);
     }
     // 2. The inputs, by value.
     // SAFETY: each pointer is non-NULL and aligned (checked above) and valid for reads (the

@@ -637,3 +637,78 @@ fn misaligned_pointers_are_refused() {
     assert_eq!(message_bits(&out), message_bits(&att([f64::NAN; 12])));
     assert_eq!(status_name(SUNSAFEPOINT_STATUS_MISALIGNED_POINTER), "MISALIGNED_POINTER");
 }
+
+/// The pointers are checked in argument order (config, sun, rate message, output), the first
+/// at fault named: for every pair of faulty arguments, one NULL and one misaligned either
+/// way round, the status is the earlier argument's, and nothing is written.
+/// Verifies: SSP-POL-2
+#[test]
+fn pointers_are_checked_in_argument_order() {
+    #[repr(C, align(8))]
+    struct Buffer([u8; 256]);
+    let mut buffer = Buffer([0xa5; 256]);
+    // SAFETY: one byte into an 8-aligned buffer: in bounds, and never aligned to 8.
+    let odd = unsafe { buffer.0.as_mut_ptr().add(1) };
+    let mut config = SunSafePointConfig { sHatBdyCmd: [0.0, 0.0, 1.0], ..Default::default() };
+    // SAFETY: a valid, exclusively used config.
+    assert_eq!(unsafe { SunSafePoint_reset(&mut config, 0) }, SUNSAFEPOINT_STATUS_OK);
+    let sun = NavAttMsgPayload { vehSunPntBdy: [1.0, 0.0, 0.0], ..Default::default() };
+    let (nav, imu) = (NavAttMsgPayload::default(), IMUSensorBodyMsgPayload::default());
+    let mut out = att([f64::NAN; 12]);
+    let before = config_bits(&config);
+    let kinds = [
+        (SUNSAFEPOINT_STATUS_NULL_POINTER, SUNSAFEPOINT_STATUS_MISALIGNED_POINTER),
+        (SUNSAFEPOINT_STATUS_MISALIGNED_POINTER, SUNSAFEPOINT_STATUS_NULL_POINTER),
+    ];
+    for first in 0..4 {
+        for second in first + 1..4 {
+            for (first_fault, second_fault) in kinds {
+                for through_nav in [false, true] {
+                    // The pointer for argument `index`: NULL, misaligned, or `valid`.
+                    let fault = |index: usize, valid: *mut u8| -> *mut u8 {
+                        let kind = if index == first {
+                            first_fault
+                        } else if index == second {
+                            second_fault
+                        } else {
+                            0
+                        };
+                        match kind {
+                            SUNSAFEPOINT_STATUS_NULL_POINTER => ptr::null_mut(),
+                            SUNSAFEPOINT_STATUS_MISALIGNED_POINTER => odd,
+                            _ => valid,
+                        }
+                    };
+                    let c = fault(0, (&raw mut config).cast()).cast();
+                    let s = fault(1, (&raw const sun).cast_mut().cast()).cast_const().cast();
+                    let o = fault(3, (&raw mut out).cast()).cast();
+                    // SAFETY: each pointer is NULL, misaligned (refused unread), or points to a
+                    // live, exclusively used value.
+                    let status = unsafe {
+                        if through_nav {
+                            SunSafePoint_updateNav(
+                                c,
+                                0,
+                                s,
+                                fault(2, (&raw const nav).cast_mut().cast()).cast_const().cast(),
+                                o,
+                            )
+                        } else {
+                            SunSafePoint_update(
+                                c,
+                                0,
+                                s,
+                                fault(2, (&raw const imu).cast_mut().cast()).cast_const().cast(),
+                                o,
+                            )
+                        }
+                    };
+                    assert_eq!(status, first_fault, "arguments {first} and {second}, nav {through_nav}");
+                }
+            }
+        }
+    }
+    assert!(buffer.0.iter().all(|&b| b == 0xa5), "the misaligned buffer was written");
+    assert_eq!(config_bits(&config), before);
+    assert_eq!(message_bits(&out), message_bits(&att([f64::NAN; 12])));
+}
