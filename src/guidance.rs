@@ -183,7 +183,6 @@ pub enum SunHeading {
 
 impl SunHeading {
     /// The heading was used (not the no-sun guidance).
-    #[inline(always)]
     pub fn is_used(self) -> bool {
         self == SunHeading::Used
     }
@@ -211,7 +210,6 @@ pub struct Update {
 
 impl Update {
     /// `[rad]` Φ, the angle between `s` and ŝc; `None` when no sun heading is available.
-    #[inline(always)]
     pub fn sunAngleErr(&self) -> Option<f64> {
         if self.sun.is_used() {
             Some(self.angle)
@@ -222,7 +220,6 @@ impl Update {
 
     /// [-] The unit eigen-axis ê of σ; `None` when no rotation is commanded (no sun heading,
     /// or `s` within `smallAngle` of ŝc). Zero where `s` is exactly ŝc.
-    #[inline(always)]
     pub fn sunMnvrVec(&self) -> Option<Vector3<f64>> {
         if self.rotation {
             Some(self.axis)

@@ -22,9 +22,9 @@
 //!   library's `atan2` on [0, 1] and at every table break
 //!   (`atan_of_ratio_is_within_1_2e_16_of_the_library`), about half an ulp of π/4.
 //!
-//! Many functions here are `#[inline(always)]`: the update is one function to the compiler,
-//! and on 32-bit processors without double hardware a call costs the moves of its doubles
-//! (docs/performance.md).
+//! `#[inline(always)]` stays on a function only where taking it off alone cost instructions
+//! per update on x86-64 (callgrind) or on the Cortex-M4F (QEMU), and on the three compiled
+//! for PowerPC only (`newton_sqrt` and its helpers), not measured; docs/performance.md.
 
 use core::f64::consts::PI;
 use nalgebra::Vector3;
@@ -125,7 +125,6 @@ const PI_HI: f64 = PI;
 const PI_LO: f64 = 1.2246467991473532e-16;
 
 /// π − x for x in [0, π/2], as accurate as x itself (π as a sum of two doubles).
-#[inline(always)]
 pub(crate) fn pi_minus(x: f64) -> f64 {
     (PI_HI - x) + PI_LO
 }
@@ -182,7 +181,6 @@ pub(crate) fn atan_of_ratio(y: f64, x: f64) -> f64 {
 }
 
 /// atan(r) for |r| ≤ 1/32 (plus rounding), to r⁹ (see `atan_of_ratio`).
-#[inline(always)]
 fn atan_series(r: f64) -> f64 {
     let z = r * r;
     let series = z * ((-1.0 / 3.0 + z * (1.0 / 5.0)) + (z * z) * (-1.0 / 7.0 + z * (1.0 / 9.0)));
@@ -228,7 +226,6 @@ fn two_product(a: f64, b: f64) -> (f64, f64) {
 const EXACT_PRODUCT_MIN: f64 = 4.008336720017946e-292;
 
 /// |v|, with the square root of [`sqrt`].
-#[inline(always)]
 pub(crate) fn length(v: &Vector3<f64>) -> f64 {
     sqrt(v.norm_squared())
 }
@@ -237,7 +234,6 @@ pub(crate) fn length(v: &Vector3<f64>) -> f64 {
 /// (build.rs); Newton's iteration on the fused multiply-add where the processor has that
 /// and no square root (`newton_sqrt`: PowerPC); else the `libm` crate's (the instruction on
 /// x86-64 and AArch64, software elsewhere). All give the same bits.
-#[inline(always)]
 pub(crate) fn sqrt(x: f64) -> f64 {
     #[cfg(sunsafepoint_hardware_sqrt)]
     let root = core::f64::math::sqrt(x);
@@ -328,7 +324,6 @@ const SPLIT_LOW_BITS: u32 = 27;
 /// still the correctly rounded value), so |low| ≤ 2^26 units of x's last place, a number of
 /// at most 26 bits with its sign. Clearing the low 27 bits without rounding would leave a
 /// 27-bit `low`, whose square can need 54 bits.
-#[inline(always)]
 fn split_in_halves(x: f64) -> (f64, f64) {
     let cleared = (1u64 << SPLIT_LOW_BITS) - 1;
     // Wrapping: only a NaN's bits can carry out of the sign bit, and x − high is NaN then.
@@ -340,7 +335,6 @@ fn split_in_halves(x: f64) -> (f64, f64) {
 /// component magnitude into [1, 2), read off the exponent bits. The two ends of the range
 /// are clamped, harmlessly: the largest normal binade lands in [2, 4), and subnormal or
 /// zero magnitudes are multiplied by 2^1023.
-#[inline(always)]
 pub(crate) fn inverse_binade(largest: f64) -> f64 {
     let biased_exponent = (largest.to_bits() >> 52) & 0x7ff;
     f64::from_bits(2046u64.saturating_sub(biased_exponent).clamp(1, 2046) << 52)
@@ -348,7 +342,6 @@ pub(crate) fn inverse_binade(largest: f64) -> f64 {
 
 /// The largest component magnitude of a finite vector (a plain comparison, as NaN needs
 /// no care here).
-#[inline(always)]
 pub(crate) fn largest_magnitude(v: &Vector3<f64>) -> f64 {
     let larger = |a: f64, b: f64| if a > b { a } else { b };
     larger(larger(v.x.abs(), v.y.abs()), v.z.abs())

@@ -72,7 +72,6 @@ impl From<&Guidance> for AttGuidMsgPayload {
 
 /// A C vector from a core vector, component by component (a conversion through nalgebra's
 /// storage would copy it through memory on the update path).
-#[inline(always)]
 pub(crate) fn to_array(v: &Vector3<f64>) -> [f64; 3] {
     [v.x, v.y, v.z]
 }

@@ -118,7 +118,6 @@ macro_rules! checked {
 }
 
 /// Neither NULL nor misaligned: what `checked!` lets through, as one value.
-#[inline(always)]
 fn usable<T>(ptr: *const T) -> bool {
     !ptr.is_null() & ptr.is_aligned()
 }
@@ -272,7 +271,6 @@ pub unsafe extern "C" fn SunSafePoint_updateNav(
 ///
 /// # Safety
 /// `config` is non-NULL, aligned and valid for reads, and no other thread writes it.
-#[inline(always)]
 unsafe fn parameters_at(config: *const SunSafePointConfig) -> Parameters {
     // SAFETY: the caller's guarantees; each read copies one field, so no reference to the
     // caller's memory exists.
