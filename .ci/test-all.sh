@@ -11,9 +11,12 @@
 #   fuzz      a short libFuzzer run of reset and update
 #   python    the Basilisk extension built and installed, then pytest: Basilisk 2.12.1 and
 #             exact arithmetic as oracles, the extension, the FMUs, the requirements trace
-#   coverage  line coverage of src/ and capi/ffi/src/ by the Rust tests: rustc's
-#             -C instrument-coverage, Debian's llvm-profdata-22 and llvm-cov-22 (100 %;
-#             the per-file table by .ci/line_coverage.py)
+#   coverage  lines, branches and conditions of src/ and capi/*/src/ by the Rust tests:
+#             rustc's -C instrument-coverage -Zcoverage-options=condition, Debian's
+#             llvm-profdata-22 and llvm-cov-22 (100 %, exceptions justified in
+#             docs/verification.md; the per-file table by .ci/structural_coverage.py), after
+#             the check that every decision is shown to MC/DC (.ci/mcdc_decisions.py); then
+#             MC/DC of the FMUs' C with clang-22 (.ci/fmu_mcdc.sh, reported)
 #
 # `bash .ci/test-all.sh` runs them all and then checks that the working tree is as clean as
 # it was (no lockfile or generated file changed, nothing untracked that .gitignore does not
@@ -58,7 +61,8 @@ setup() {
             cross) wanted+=("${CROSS_PACKAGES[@]}") ;;
             # tests/windows/build.sh and tests/windows/run.sh
             windows) wanted+=(rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64 wine64) ;;
-            coverage) wanted+=(llvm-22) ;;
+            # .ci/fmu_mcdc.sh: clang-22 with its profile runtime
+            coverage) wanted+=(llvm-22 clang-22 libclang-rt-22-dev) ;;
         esac
     done
     for package in "${wanted[@]}"; do
@@ -132,9 +136,15 @@ stage_python() {
 }
 
 stage_coverage() {
-    step "coverage: line coverage of src/ and capi/ffi/src/ by the Rust tests (-C instrument-coverage, llvm-cov; 100 % required)"
+    step "coverage: decisions that condition coverage cannot show to MC/DC (.ci/mcdc_decisions.py)"
+    # The library's Rust: what goes into libsunsafepoint (unit-test modules are skipped).
+    local sources=(src/*.rs capi/src/*.rs capi/*/src/*.rs)
+    python3 .ci/mcdc_decisions.py docs/verification.md "${sources[@]}"
+    step "coverage: lines, branches and conditions of src/ and capi/*/src/ by the Rust tests (-C instrument-coverage -Zcoverage-options=condition, llvm-cov; 100 % required)"
     # rustc's source-based coverage, read with Debian's LLVM tools of rustc's LLVM major
-    # (rustc 1.95: LLVM 22; llvm-22 22.1.x reads its profiles).
+    # (rustc 1.95: LLVM 22; llvm-22 22.1.x reads its profiles). -Zcoverage-options=condition
+    # (RUSTC_BOOTSTRAP: a -Z option on stable) makes every operand of && and || a branch
+    # region of its own, beside those of if, while and match guards.
     command -v llvm-profdata-22 > /dev/null && command -v llvm-cov-22 > /dev/null || apt_install llvm-22
     # Instrumented, so in a target directory of its own. The same tests as `rust` of the
     # default members (the core, the C crates), without the C ABI test: its C programs run in
@@ -146,7 +156,8 @@ stage_coverage() {
     local cargo_test=(cargo test --locked --tests --target-dir "$dir")
     rm -rf "$dir/profraw"
     mkdir -p "$dir/profraw"
-    export RUSTFLAGS="-C instrument-coverage" LLVM_PROFILE_FILE="$dir/profraw/%m-%p.profraw"
+    export RUSTC_BOOTSTRAP=1 RUSTFLAGS="-C instrument-coverage -Zcoverage-options=condition" \
+        LLVM_PROFILE_FILE="$dir/profraw/%m-%p.profraw"
     # The test executables, for llvm-cov's -object.
     "${cargo_test[@]}" --no-run --quiet --message-format=json-render-diagnostics > "$dir/build.json"
     local objects=()
@@ -157,12 +168,14 @@ for line in open(sys.argv[1]):
         print(m["executable"])' "$dir/build.json")
     [ ${#objects[@]} -gt 0 ] || { echo "coverage: cargo named no test executable" >&2; return 1; }
     "${cargo_test[@]}" --quiet -- --skip memo_checks_pass_when_called_from_c
-    unset RUSTFLAGS LLVM_PROFILE_FILE
+    unset RUSTC_BOOTSTRAP RUSTFLAGS LLVM_PROFILE_FILE
     llvm-profdata-22 merge --sparse "$dir"/profraw/*.profraw -o "$dir/tests.profdata"
-    local sources=(src/*.rs capi/ffi/src/*.rs)
-    llvm-cov-22 export --format=lcov --instr-profile="$dir/tests.profdata" \
-        "${objects[0]}" "${objects[@]/#/-object=}" "${sources[@]}" > "$dir/lcov.info"
-    python3 .ci/line_coverage.py "$dir/lcov.info" "${sources[@]}"
+    local report=(--instr-profile="$dir/tests.profdata" "${objects[0]}" "${objects[@]/#/-object=}" "${sources[@]}")
+    llvm-cov-22 export --format=lcov "${report[@]}" > "$dir/lcov.info"
+    llvm-cov-22 export --format=text "${report[@]}" > "$dir/coverage.json"
+    python3 .ci/structural_coverage.py "$dir/lcov.info" "$dir/coverage.json" docs/verification.md "${sources[@]}"
+    step "coverage: MC/DC of the FMUs' C (fmu/) by the tests that drive them (clang-22 -fcoverage-mcdc; reported, docs/verification.md)"
+    bash .ci/fmu_mcdc.sh
 }
 
 setup

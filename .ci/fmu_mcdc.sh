@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# MC/DC of the C the FMUs are made of (every .c and .h under fmu/), by the tests that already
+# drive the FMUs: tests/python/test_fmu.py through FMPy (FMI 2.0 and 3.0) and
+# c_tests/windows/fmu_master.c (the FMI 2.0 master of the Windows stage, here against the
+# linux64 binary).
+#
+# Usage: bash .ci/fmu_mcdc.sh        (after `bash .ci/test-all.sh` set up .venv: FMPy, cmake)
+#
+# The FMU targets are built by the project's CMake (whatever sources fmu/CMakeLists.txt
+# compiles into them) with Debian's clang-22 and -fprofile-instr-generate -fcoverage-mapping
+# -fcoverage-mcdc, in build/fmu-mcdc; the tests run on those FMUs with LLVM_PROFILE_FILE set,
+# and llvm-cov-22 reports MC/DC per file (`report --show-mcdc-summary`) and lists each
+# condition whose independence pair no test showed (`show --show-mcdc`, build/fmu-mcdc/mcdc.txt).
+# A .c under fmu/ that is compiled into no FMU fails the run. Installs clang-22, its profile
+# runtime (libclang-rt-22-dev) and llvm-22
+# if missing.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=$PWD/build/fmu-mcdc
+profiles=$build/profraw
+
+missing=()
+for package in clang-22 libclang-rt-22-dev llvm-22; do
+    dpkg-query -W -f='${Status}' "$package" 2> /dev/null | grep -q "install ok installed" || missing+=("$package")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    sudo_if_needed=""
+    if [ "$(id -u)" -ne 0 ]; then sudo_if_needed="sudo"; fi
+    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null
+fi
+[ -x .venv/bin/python ] || { echo "no .venv: run bash .ci/test-all.sh (its setup) first" >&2; exit 1; }
+export PATH="$PWD/.venv/bin:$PATH"
+headers=$(python -c "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))")
+
+mkdir -p "$build"
+instrument="-fprofile-instr-generate -fcoverage-mapping -fcoverage-mcdc"
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DCMAKE_C_COMPILER=clang-22 \
+    -DCMAKE_C_FLAGS="$instrument" -DCMAKE_MODULE_LINKER_FLAGS="-fprofile-instr-generate" \
+    -DSUNSAFEPOINT_FMI2_INCLUDE_DIR="$headers" ${CARGO_TARGET_DIR:+-DSUNSAFEPOINT_CARGO_TARGET_DIR="$CARGO_TARGET_DIR"} \
+    > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
+cmake --build "$build" -j2 --target sunsafepoint_fmu sunsafepoint_fmu3 > "$build/build.log" 2>&1 ||
+    { cat "$build/build.log"; exit 1; }
+binaries=()
+mapfile -t binaries < <(find "$build/fmu" -path '*/binaries/*' -name '*.so' | sort)
+[ ${#binaries[@]} -gt 0 ] || { echo "no FMU binary under $build/fmu" >&2; exit 1; }
+
+rm -rf "$profiles"
+mkdir -p "$profiles"
+export LLVM_PROFILE_FILE="$profiles/%m-%p.profraw"
+# The tests' own verdicts do not matter here (an instrumented binary differs from the shipped
+# one, which the c and python stages test), only what they execute; a failure is reported.
+if ! SUNSAFEPOINT_FMU_BUILD_DIR="$build" python -m pytest -q -p no:cacheprovider tests/python/test_fmu.py \
+    > "$build/pytest.log" 2>&1; then
+    echo "note: tests/python/test_fmu.py failed on the instrumented FMUs ($build/pytest.log):"
+    grep -E "^(FAILED|ERROR)" "$build/pytest.log" | head -5 | sed 's/^/    /'
+fi
+fmi2_binary=$(find "$build/fmu" -path '*/binaries/linux64/*.so' | head -1)
+guid=$(sed -n 's/.*guid="\([^"]*\)".*/\1/p' "$(dirname "$(dirname "$(dirname "$fmi2_binary")")")/modelDescription.xml" | head -1)
+gcc -std=c99 -O2 -Wall -Wextra -Wpedantic -Werror -isystem "$headers" c_tests/windows/fmu_master.c -ldl \
+    -o "$build/fmu_master"
+"$build/fmu_master" "$fmi2_binary" "$guid" > "$build/fmu_master.txt" 2>&1 ||
+    echo "note: fmu_master failed on the instrumented FMU ($build/fmu_master.txt)"
+unset LLVM_PROFILE_FILE
+
+llvm-profdata-22 merge --sparse "$profiles"/*.profraw -o "$build/fmu.profdata"
+sources=()
+mapfile -t sources < <(find fmu -name '*.c' -o -name '*.h' | sort)
+objects=("${binaries[0]}")
+for binary in "${binaries[@]:1}"; do objects+=("-object=$binary"); done
+llvm-cov-22 report --show-mcdc-summary --show-branch-summary --instr-profile="$build/fmu.profdata" "${objects[@]}" \
+    "${sources[@]}" | tee "$build/report.txt"
+llvm-cov-22 show --show-mcdc --show-branches=count --instr-profile="$build/fmu.profdata" "${objects[@]}" \
+    "${sources[@]}" > "$build/mcdc.txt"
+failed=0
+for source in "${sources[@]}"; do
+    # llvm-cov names the files by the shortest distinct path: the base name here.
+    if [[ $source == *.c ]] && ! grep -qE "^(\S*/)?$(basename "$source") " "$build/report.txt"; then
+        echo "FAIL: $source is compiled into no FMU (not in the report)"
+        failed=1
+    fi
+done
+echo "conditions without an independence pair (from $build/mcdc.txt):"
+python3 - "$build/mcdc.txt" << 'EOF'
+import os, re, sys
+current, decision, missing, shown = None, None, set(), set()
+for line in open(sys.argv[1]):
+    if line.startswith("/") or re.match(r"^\S.*\.(c|h):$", line):
+        current = line.strip().rstrip(":")
+    m = re.search(r"MC/DC Decision Region \((\d+):(\d+)\)", line)
+    if m:
+        decision = f"{m.group(1)}:{m.group(2)}"
+    m = re.search(r"C(\d+)-Pair: (not covered|covered)", line)
+    if m:
+        (missing if m.group(2) == "not covered" else shown).add((os.path.relpath(current), decision, int(m.group(1))))
+# A header's decisions appear once per FMU that includes it: shown in one is shown.
+for source, decision, condition in sorted(missing - shown, key=lambda m: (m[0], [int(x) for x in m[1].split(":")], m[2])):
+    print(f"    {source}: decision at {decision}, condition C{condition} not shown")
+EOF
+exit $failed
