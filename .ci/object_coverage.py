@@ -1,6 +1,6 @@
 """Object-code coverage of the library's own functions in a Cortex-M image, from QEMU traces.
 
-Usage: python3 .ci/object_coverage.py [--tools PREFIX] [--same-code-as ELF] ELF ARCHIVE -- EMULATOR...
+Usage: python3 .ci/object_coverage.py [--tools PREFIX] [--same-code-as ELF [--archive-of-other A]] ELF ARCHIVE -- EMULATOR...
 
 Runs EMULATOR... (the QEMU command line that runs ELF, as the cross stage runs it: its
 semihosting output is the emulator's business) with `-d in_asm,exec,nochain -D FIFO`
@@ -12,11 +12,12 @@ right after the branch, and fell through when it does.
 
 The library's own functions are the symbols ELF takes from the members of ARCHIVE (the
 `libsunsafepoint.a` linked) other than compiler_builtins', whose soft-float and memory
-routines are reported apart as compiler builtins. Reported: every instruction of the
+routines (told apart by name) are reported apart as compiler builtins. Padding `nop`s
+between functions are listed as such. Reported: every instruction of the
 library's functions executed or not, every conditional branch taken both ways or not, and
 each direction never taken with its source line (`addr2line`: ELF needs line tables, as a
 build with CARGO_PROFILE_RELEASE_DEBUG=line-tables-only gives; --same-code-as checks that
-such an image has the same instructions as the one without debug information).
+such an image has the same code, byte for byte, as the one without debug information).
 Instructions made conditional by an IT block execute or not without a branch, so the trace
 cannot tell their two outcomes apart: they are counted as instructions only.
 
@@ -41,20 +42,25 @@ def run(*command) -> str:
 
 
 def library_symbols(tools: str, elf: str, archive: str):
-    """({address: (name, size)} of the library's functions, the same of the builtins)."""
-    members = collections.defaultdict(set)
-    for line in run(tools + "nm", "-A", "--defined-only", archive).splitlines():
+    """({address: (name, size)} of the library's functions, the same of the builtins): the
+    functions ELF holds that ARCHIVE defines, and apart the compiler's builtins, told by name
+    (`__aeabi_dmul`, `__adddf3`, ..., or a path in `compiler_builtins`: binutils' nm cannot
+    always read the archive's compiler_builtins member, the linker can)."""
+    defined = set()
+    for line in run(tools + "nm", "-A", archive).splitlines():
         fields = line.split()
         if len(fields) >= 3 and fields[-2] in "tTwW":
-            member = fields[0].rsplit(":", 2)[-2] if fields[0].count(":") >= 2 else fields[0]
-            members[fields[-1]].add(member)
+            defined.add(fields[-1])
     own, builtins = {}, {}
     for line in run(tools + "nm", "-S", "--defined-only", elf).splitlines():
         fields = line.split()
-        if len(fields) == 4 and fields[2] in "tTwW" and fields[3] in members:
-            address, size = int(fields[0], 16) & ~1, int(fields[1], 16)
-            where = builtins if all("compiler_builtins" in m for m in members[fields[3]]) else own
-            where[address] = (fields[3], size)
+        if len(fields) != 4 or fields[2] not in "tTwW":
+            continue
+        address, size, name = int(fields[0], 16) & ~1, int(fields[1], 16), fields[3]
+        if name.startswith("__") or "compiler_builtins" in name:
+            builtins[address] = (name, size)
+        elif name in defined:
+            own[address] = (name, size)
     return own, builtins
 
 
@@ -115,7 +121,8 @@ def read_trace(path: str):
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--tools", default="arm-none-eabi-", help="binutils prefix (default arm-none-eabi-)")
-    parser.add_argument("--same-code-as", help="an image that must hold the same instructions (one without debug information)")
+    parser.add_argument("--same-code-as", help="an image that must hold the same code (the one without debug information)")
+    parser.add_argument("--archive-of-other", help="the library linked into the --same-code-as image (default: ARCHIVE)")
     parser.add_argument("elf")
     parser.add_argument("archive")
     parser.add_argument("emulator", nargs=argparse.REMAINDER)
@@ -126,16 +133,19 @@ def main() -> int:
 
     own, builtins = library_symbols(args.tools, args.elf, args.archive)
     if args.same_code_as:
-        other_own, _ = library_symbols(args.tools, args.same_code_as, args.archive)
-        listing = lambda elf, functions: [
-            (name, run(args.tools + "objdump", "-d", "--no-show-raw-insn", f"--start-address={a}",
-                       f"--stop-address={a + s}", elf).split("\n", 4)[-1])
-            for a, (name, s) in sorted(functions.items())
-        ]
-        if listing(args.elf, own) != listing(args.same_code_as, other_own):
-            print(f"FAIL: {args.elf} and {args.same_code_as} differ in the library's instructions")
+        # The code bytes, and the library's functions at the same addresses with the same sizes
+        # (a build with debug information names the crates with other hashes).
+        def text(elf: str) -> bytes:
+            with tempfile.NamedTemporaryFile() as out:
+                run(args.tools + "objcopy", "-O", "binary", "--only-section=.text", elf, out.name)
+                return out.read()
+
+        other_own, _ = library_symbols(args.tools, args.same_code_as, args.archive_of_other or args.archive)
+        layout = lambda functions: sorted((a, s) for a, (_, s) in functions.items())
+        if text(args.elf) != text(args.same_code_as) or layout(own) != layout(other_own):
+            print(f"FAIL: {args.elf} and {args.same_code_as} differ in their code")
             return 1
-        print(f"{args.elf}: the library's instructions are those of {args.same_code_as}")
+        print(f"{args.elf}: the same code as {args.same_code_as} (.text byte for byte)")
     code = disassembly(args.tools, args.elf, own)
     builtin_code = disassembly(args.tools, args.elf, builtins)
     it_conditional = in_it_block(code)
@@ -181,15 +191,19 @@ def main() -> int:
           f"{sum(1 for a, (n, s) in builtins.items() if any(executed[x] for x in range(a, a + s, 2)))}"
           f"/{len(builtins)} functions")
     function_of = lambda a: next((n for s, (n, z) in own.items() if s <= a < s + z), "?")
+    padding = [a for a in missed_instructions if code[a][1] == "nop"]
+    if padding:
+        print(f"  never executed, alignment padding (nop, after an unconditional branch or return): {len(padding)}")
     for a in missed_instructions:
-        print(f"  never executed: {a:#x} {function_of(a)} {code[a][1]} {code[a][2]}  {line_of(a)}")
+        if code[a][1] != "nop":
+            print(f"  never executed: {a:#x} {function_of(a)} {code[a][1]} {code[a][2]}  {line_of(a)}")
     for a in branches:
         if len(directions[a]) < 2:
             seen = directions[a] or {"never executed"}
             missing = sorted({"taken", "fall through"} - directions[a])
             print(f"  branch {a:#x} {function_of(a)} {code[a][1]} {code[a][2]}: only {', '.join(sorted(seen))}; "
                   f"never {', '.join(missing)}  {line_of(a)}")
-    return 0 if not missed_instructions and len(both) == len(branches) else 1
+    return 0 if len(missed_instructions) == len(padding) and len(both) == len(branches) else 1
 
 
 if __name__ == "__main__":
