@@ -22,9 +22,8 @@
 //!   library's `atan2` on [0, 1] and at every table break
 //!   (`atan_of_ratio_is_within_1_2e_16_of_the_library`), about half an ulp of π/4.
 //!
-//! `#[inline(always)]` stays on a function only where taking it off alone cost instructions
-//! per update on x86-64 (callgrind) or on the Cortex-M4F (QEMU), and on the three compiled
-//! for PowerPC only (`newton_sqrt` and its helpers), not measured; docs/performance.md.
+//! `#[inline(always)]` stays on a function only where taking it off cost instructions per
+//! update on x86-64 (callgrind), the Cortex-M4F or PowerPC (QEMU); docs/performance.md.
 
 use core::f64::consts::PI;
 use nalgebra::Vector3;
@@ -226,6 +225,7 @@ fn two_product(a: f64, b: f64) -> (f64, f64) {
 const EXACT_PRODUCT_MIN: f64 = 4.008336720017946e-292;
 
 /// |v|, with the square root of [`sqrt`].
+#[inline(always)]
 pub(crate) fn length(v: &Vector3<f64>) -> f64 {
     sqrt(v.norm_squared())
 }
@@ -234,6 +234,7 @@ pub(crate) fn length(v: &Vector3<f64>) -> f64 {
 /// (build.rs); Newton's iteration on the fused multiply-add where the processor has that
 /// and no square root (`newton_sqrt`: PowerPC); else the `libm` crate's (the instruction on
 /// x86-64 and AArch64, software elsewhere). All give the same bits.
+#[inline(always)]
 pub(crate) fn sqrt(x: f64) -> f64 {
     #[cfg(sunsafepoint_hardware_sqrt)]
     let root = core::f64::math::sqrt(x);
