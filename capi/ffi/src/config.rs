@@ -51,8 +51,9 @@ pub struct SunSafePointConfig {
     /// `[rad]` Telemetry: angle between the sun heading and `sHatBdyCmd` at the last update
     /// that had a sun heading.
     pub sunAngleErr: f64,
-    /// [-] Telemetry: unit eigen-axis of the last commanded attitude correction (zero after
-    /// a sun heading exactly along `sHatBdyCmd`, where no axis is defined).
+    /// [-] Telemetry: unit eigen-axis of the last commanded attitude correction. Zero after a
+    /// sun heading exactly along `sHatBdyCmd` with `smallAngle` = 0, where no axis is
+    /// defined; with `smallAngle` > 0 such a heading is aligned and the previous axis is kept.
     pub sunMnvrVec: [f64; 3],
     /// State owned by the module: `SUNSAFEPOINT_RESET_DONE` after a successful reset.
     pub resetState: u32,
@@ -71,7 +72,6 @@ impl From<&Guidance> for AttGuidMsgPayload {
 
 /// A C vector from a core vector, component by component (a conversion through nalgebra's
 /// storage would copy it through memory on the update path).
-#[inline(always)]
 pub(crate) fn to_array(v: &Vector3<f64>) -> [f64; 3] {
     [v.x, v.y, v.z]
 }
