@@ -3,6 +3,7 @@
 # of docs/integration.md. Each case holds the macros that decide, as the named compiler and
 # flags print them (`<cc> <flags> -dM -E - </dev/null`, GCC 12), and the target the Rust
 # project documents for that processor and ABI.
+# Verifies: SSP-BLD-9
 include("${MODULE}")
 
 set(cases
