@@ -55,12 +55,16 @@ if ! SUNSAFEPOINT_FMU_BUILD_DIR="$build" python -m pytest -q -p no:cacheprovider
     echo "note: tests/python/test_fmu.py failed on the instrumented FMUs ($build/pytest.log):"
     grep -E "^(FAILED|ERROR)" "$build/pytest.log" | head -5 | sed 's/^/    /'
 fi
-fmi2_binary=$(find "$build/fmu" -path '*/binaries/linux64/*.so' | head -1)
-guid=$(sed -n 's/.*guid="\([^"]*\)".*/\1/p' "$(dirname "$(dirname "$(dirname "$fmi2_binary")")")/modelDescription.xml" | head -1)
 gcc -std=c99 -O2 -Wall -Wextra -Wpedantic -Werror -isystem "$headers" c_tests/windows/fmu_master.c -ldl \
     -o "$build/fmu_master"
-"$build/fmu_master" "$fmi2_binary" "$guid" > "$build/fmu_master.txt" 2>&1 ||
-    echo "note: fmu_master failed on the instrumented FMU ($build/fmu_master.txt)"
+for standard in 2 3; do
+    # Each FMU's folder holds its modelDescription.xml (guid or instantiationToken) and binaries/.
+    if [ "$standard" = 2 ]; then fmu=$build/fmu/sunsafepoint_fmu; else fmu=$build/fmu/sunsafepoint_fmu3; fi
+    binary=$(find "$fmu/binaries" -name '*.so' | head -1)
+    token=$(sed -n 's/.*\(guid\|instantiationToken\)="\([^"]*\)".*/\2/p' "$fmu/modelDescription.xml" | head -1)
+    "$build/fmu_master" "$standard" "$binary" "$token" > "$build/fmu_master$standard.txt" 2>&1 ||
+        echo "note: fmu_master $standard failed on the instrumented FMU ($build/fmu_master$standard.txt)"
+done
 unset LLVM_PROFILE_FILE
 
 llvm-profdata-22 merge --sparse "$profiles"/*.profraw -o "$build/fmu.profdata"
@@ -80,21 +84,5 @@ for source in "${sources[@]}"; do
         failed=1
     fi
 done
-echo "conditions without an independence pair (from $build/mcdc.txt):"
-python3 - "$build/mcdc.txt" << 'EOF'
-import os, re, sys
-current, decision, missing, shown = None, None, set(), set()
-for line in open(sys.argv[1]):
-    if line.startswith("/") or re.match(r"^\S.*\.(c|h):$", line):
-        current = line.strip().rstrip(":")
-    m = re.search(r"MC/DC Decision Region \((\d+):(\d+)\)", line)
-    if m:
-        decision = f"{m.group(1)}:{m.group(2)}"
-    m = re.search(r"C(\d+)-Pair: (not covered|covered)", line)
-    if m:
-        (missing if m.group(2) == "not covered" else shown).add((os.path.relpath(current), decision, int(m.group(1))))
-# A header's decisions appear once per FMU that includes it: shown in one is shown.
-for source, decision, condition in sorted(missing - shown, key=lambda m: (m[0], [int(x) for x in m[1].split(":")], m[2])):
-    print(f"    {source}: decision at {decision}, condition C{condition} not shown")
-EOF
+python3 .ci/fmu_mcdc.py "$build/mcdc.txt" "$build/report.txt" docs/verification.md "${sources[@]}" || failed=1
 exit $failed

@@ -29,13 +29,13 @@ typedef struct {
 } Component;
 
 /* The message goes to the logger with its '%' doubled, so that loggers that format it and
- * loggers that print it as it is both show it. */
+ * loggers that print it as it is both show it: twice its size holds it whole. */
 static void emit(const FmuInstance *core, FmuStatus status, const char *category, const char *message) {
     const Component *c = (const Component *)core;
-    char escaped[1024];
+    char escaped[2 * FMU_MESSAGE_SIZE];
     size_t i, j = 0;
     if (c->functions.logger == NULL) return;
-    for (i = 0; message[i] != '\0' && j + 2 < sizeof escaped; i++) {
+    for (i = 0; message[i] != '\0'; i++) {
         if (message[i] == '%') escaped[j++] = '%';
         escaped[j++] = message[i];
     }

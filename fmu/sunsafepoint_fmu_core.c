@@ -89,14 +89,11 @@ void fmu_free(FmuInstance *c) {
     release(c);
 }
 
-/* Whether debug logging is on for `category`. */
-static int debug_logging(const FmuInstance *c, int category) {
-    if (!c->loggingOn) return 0;
-    return c->categoryOn[category] || c->categoryOn[LOG_ALL];
-}
+/* Whether debug logging is on for `category` (the debug messages are all logAll's). */
+static int debug_logging(const FmuInstance *c, int category) { return c->loggingOn && c->categoryOn[category]; }
 
 void fmu_log(const FmuInstance *c, FmuStatus status, int category, const char *format, ...) {
-    char text[512];
+    char text[FMU_MESSAGE_SIZE];
     va_list args;
     if (status == FMU_OK && !debug_logging(c, category)) return;
     va_start(args, format);
@@ -205,6 +202,8 @@ FmuStatus fmu_exit_initialization(FmuInstance *c, const char *function) {
         return fmu_fail(c);
     }
     s->phase = PHASE_STEP_COMPLETE;
+    fmu_log(c, FMU_OK, LOG_ALL, "%s: SunSafePoint_reset accepted the parameters, now in %s", function,
+            fmu_phase_name(c));
     return FMU_OK;
 }
 

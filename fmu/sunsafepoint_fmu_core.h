@@ -72,7 +72,10 @@ typedef struct SavedState {
 } SavedState;
 
 typedef struct FmuInstance FmuInstance;
-/* Passes one formatted message to the standard's logger. */
+/* A formatted message is cut to FMU_MESSAGE_SIZE - 1 characters. */
+#define FMU_MESSAGE_SIZE 512
+/* Passes one formatted message (NUL-terminated, shorter than FMU_MESSAGE_SIZE) to the
+ * standard's logger. */
 typedef void FmuEmit(const FmuInstance *instance, FmuStatus status, const char *category, const char *message);
 typedef void *FmuAllocate(size_t count, size_t size); /* zeroed memory, as calloc */
 typedef void FmuRelease(void *memory);

@@ -192,11 +192,14 @@ class Instance(Driver):
         self.log = []
         self.live = set()
         self.allocations = 0
+        self.refuse_memory = False  # allocateMemory returns NULL while set
 
         def logger(env, instance, status, category, message):
             self.log.append((instance.decode(), status, category.decode(), message.decode()))
 
         def allocate(nobj, size):
+            if self.refuse_memory:
+                return None
             pointer = self.libc.calloc(nobj, size)
             self.live.add(pointer)
             self.allocations += 1
@@ -456,6 +459,13 @@ def test_nan_sun_heading_gives_the_no_sun_guidance_of_release_1_2(model, unzippe
     ("smallAngle", math.nan, "SUNSAFEPOINT_STATUS_INVALID_PARAMETER", "smallAngle"),
     ("omega_RN_B", (0.0, math.inf, 0.0), "SUNSAFEPOINT_STATUS_INVALID_PARAMETER", "omega_RN_B"),
     ("sunAxisSpinRate", -math.inf, "SUNSAFEPOINT_STATUS_INVALID_PARAMETER", "sunAxisSpinRate"),
+    ("minUnitMag", math.inf, "SUNSAFEPOINT_STATUS_INVALID_PARAMETER", "minUnitMag"),
+    ("minUnitMag", math.nan, "SUNSAFEPOINT_STATUS_INVALID_PARAMETER", "minUnitMag"),
+    ("smallAngle", -1e-3, "SUNSAFEPOINT_STATUS_INVALID_PARAMETER", "smallAngle"),
+    ("smallAngle", math.inf, "SUNSAFEPOINT_STATUS_INVALID_PARAMETER", "smallAngle"),
+    ("omega_RN_B", (math.nan, 0.0, 0.0), "SUNSAFEPOINT_STATUS_INVALID_PARAMETER", "omega_RN_B"),
+    ("omega_RN_B", (0.0, 0.0, -math.inf), "SUNSAFEPOINT_STATUS_INVALID_PARAMETER", "omega_RN_B"),
+    ("sunAxisSpinRate", math.nan, "SUNSAFEPOINT_STATUS_INVALID_PARAMETER", "sunAxisSpinRate"),
 ])
 def test_invalid_parameters_fail_initialization_with_the_status_named(model, unzipped, library, name, value,
                                                                      status, parameter):
@@ -796,7 +806,7 @@ class Instance3(Driver):
 
     prefix = "fmi3"
 
-    def __init__(self, model, unzipped, name="sunsafepoint"):
+    def __init__(self, model, unzipped, name="sunsafepoint", loggingOn=False):
         from fmpy.fmi3 import FMU3Slave
 
         self.vr = {v.name: v.valueReference for v in model.modelVariables}
@@ -808,7 +818,7 @@ class Instance3(Driver):
         self._keep = log_message
         self.slave = FMU3Slave(guid=model.guid, unzipDirectory=unzipped,
                                modelIdentifier=model.coSimulation.modelIdentifier, instanceName=name)
-        self.slave.instantiate(logMessage=log_message)
+        self.slave.instantiate(loggingOn=loggingOn, logMessage=log_message)
         self.c = self.slave.component
 
     def set(self, values):
@@ -1208,3 +1218,473 @@ def test_the_platform_folders_come_from_system_and_processor_and_windows_needs_m
                    capture_output=True)
     with zipfile.ZipFile(tmp_path / "no-mingw" / "sunsafepoint.fmu") as archive:
         assert sorted(archive.namelist()) == ["binaries/linux64/sunsafepoint.so", "modelDescription.xml"]
+
+
+# ---- every decision of the FMUs' C both ways (.ci/fmu_mcdc.sh measures them) ----
+
+def refused(instance, function, *args, says):
+    """Calls `function` on the instance: fmi2Error/fmi3Error with an error naming the
+    function logged, the instance in the Error state (a step refused), and a reset."""
+    instance.log.clear()
+    assert instance.call(function, instance.c, *args) == FMI_ERROR, function
+    status, category, message = instance.messages()[-1]
+    assert (status, category) == (FMI_ERROR, "logStatusError") and function in message and says in message, \
+        (function, instance.messages())
+    assert instance.do_step(0.0, 0.1) == FMI_ERROR
+    assert "must not be called in state error" in instance.messages()[-1][2]
+    assert instance.call(f"{instance.prefix}Reset", instance.c) == FMI_OK
+
+
+def test_debug_logging_follows_set_debug_logging_and_errors_are_always_logged(new_instance):
+    """Leaving initialization mode logs a debug message (status OK, category logAll) exactly
+    when debug logging is on and logAll among its categories: off at instantiation, on after
+    SetDebugLogging(true) for all categories or for logAll, off for another category only
+    or after SetDebugLogging(false); errors are logged whatever the settings. A NULL
+    category name is ignored with a warning, as an unlisted one is; a NULL category array
+    with a count is an error.
+    Verifies: SSP-FMI-22"""
+    a = new_instance()
+    set_logging = f"{a.prefix}SetDebugLogging"
+    in_step_mode = "step complete" if a.prefix == "fmi2" else "step mode"
+
+    def debug_messages_of_initialization():
+        a.log.clear()
+        assert a.initialize(NOMINAL) == FMI_OK
+        assert a.call(f"{a.prefix}Reset", a.c) == FMI_OK
+        return [m for m in a.messages() if m[0] == FMI_OK]
+
+    def categories(*names):
+        return (ctypes.c_char_p * len(names))(*names)
+
+    assert debug_messages_of_initialization() == []
+    assert a.call(set_logging, a.c, True, 1, categories(b"logStatusWarning")) == FMI_OK
+    assert debug_messages_of_initialization() == []
+    assert a.call(set_logging, a.c, True, 1, categories(b"logAll")) == FMI_OK
+    (message,) = debug_messages_of_initialization()
+    assert message[1] == "logAll"
+    assert f"{a.prefix}ExitInitializationMode: SunSafePoint_reset accepted the parameters, now in {in_step_mode}" \
+        in message[2]
+    assert a.call(set_logging, a.c, False, 0, None) == FMI_OK
+    assert debug_messages_of_initialization() == []
+    refused(a, f"{a.prefix}DoStep", *((0.0, 0.1, 1) if a.prefix == "fmi2" else
+                                      (0.0, 0.1, True, None, None, None, None)),
+            says="must not be called in state instantiated")
+    assert a.call(set_logging, a.c, True, 0, None) == FMI_OK
+    assert len(debug_messages_of_initialization()) == 1
+    assert a.call(set_logging, a.c, True, 1, categories(None)) == FMI_WARNING
+    assert 'log category "(NULL)" ignored' in a.messages()[-1][2]
+    refused(a, set_logging, True, 2, None, says="NULL categories for 2 categories")
+    assert a.initialize(NOMINAL) == FMI_OK and a.do_step(0.0, 0.1) == FMI_OK
+    a.free()
+
+
+def test_a_long_message_is_cut_to_the_loggers_buffer(model, unzipped):
+    """A message is cut to 511 characters, and the FMI 2.0 logger gets it with each '%'
+    doubled: a message of '%' signs (an ignored category's name, echoed) arrives whole.
+    Verifies: SSP-FMI-22"""
+    a = Instance(model, unzipped)
+    name = b"%" * 600
+    assert a.call("fmi2SetDebugLogging", a.c, True, 1, (ctypes.c_char_p * 1)(name)) == FMI_WARNING
+    head = 'fmi2SetDebugLogging: log category "'
+    assert a.log[-1][3] == head + "%%" * (511 - len(head))
+    a.free()
+
+
+def test_fmi2_instantiate_refuses_missing_callbacks_names_and_guids_and_survives_no_memory(model, unzipped):
+    """fmi2Instantiate returns NULL for NULL callbacks or missing memory callbacks (no logger
+    to tell), a NULL or empty instance name, a NULL GUID (logging why when there is a logger,
+    silently otherwise), and when allocateMemory returns NULL, for the instance or for its
+    name: then nothing stays allocated. With loggingOn it logs the library's version.
+    Verifies: SSP-FMI-23"""
+    probe = Instance(model, unzipped, "probe")
+    f, guid = probe.slave, model.guid.encode()
+
+    def instantiate(name, callbacks, guid=guid):
+        probe.log.clear()
+        return f.fmi2Instantiate(name, 1, guid, b"", callbacks if callbacks is None else ctypes.byref(callbacks),
+                                 0, 0)
+
+    assert not instantiate(b"x", None) and not probe.log
+    for missing in ("allocateMemory", "freeMemory"):
+        callbacks = fmi2CallbackFunctions()
+        ctypes.memmove(ctypes.byref(callbacks), ctypes.byref(probe.callbacks), ctypes.sizeof(callbacks))
+        setattr(callbacks, missing, type(getattr(callbacks, missing))())
+        assert not instantiate(b"x", callbacks) and not probe.log, missing
+    for name, guid_given, says in ((None, guid, "the instance name must not be empty"),
+                                   (b"", guid, "the instance name must not be empty"),
+                                   (b"x", None, "the GUID is not that of this FMU")):
+        assert not instantiate(name, probe.callbacks, guid_given)
+        assert probe.log[-1][1:3] == (FMI_ERROR, "logStatusError") and says in probe.log[-1][3]
+    silent = fmi2CallbackFunctions()
+    ctypes.memmove(ctypes.byref(silent), ctypes.byref(probe.callbacks), ctypes.sizeof(silent))
+    silent.logger = fmi2CallbackLoggerTYPE()
+    assert not instantiate(b"", silent) and not probe.log
+    # Without a logger an instance still works, and its errors go nowhere.
+    quiet = instantiate(b"quiet", silent)
+    assert quiet and f.fmi2EnterInitializationMode(quiet) == FMI_OK
+    try:
+        f.fmi2EnterInitializationMode(quiet)
+    except FMICallException as error:
+        assert error.status == FMI_ERROR
+    f.fmi2FreeInstance(quiet)
+    allocations = probe.allocations
+    probe.refuse_memory = True
+    assert not instantiate(b"x", probe.callbacks)
+    probe.refuse_memory = False
+    budget = [1]
+
+    def one_allocation(nobj, size):
+        if budget[0] == 0:
+            return None
+        budget[0] -= 1
+        return probe._keep[1](nobj, size)
+
+    limited = fmi2CallbackFunctions()
+    ctypes.memmove(ctypes.byref(limited), ctypes.byref(probe.callbacks), ctypes.sizeof(limited))
+    limited.allocateMemory = fmi2CallbackAllocateMemoryTYPE(one_allocation)
+    assert not instantiate(b"x", limited)  # the instance was allocated, its name was not
+    assert probe.allocations == allocations + 1 and len(probe.live) == 2  # probe's own two
+    probe.free()
+    assert not probe.live
+    logging = Instance(model, unzipped, "logging", loggingOn=True)
+    assert logging.log == [("logging", FMI_OK, "logAll", f"fmi2Instantiate: sunsafepoint {C_LIBRARY_VERSION}")]
+    logging.free()
+
+
+def test_fmi3_instantiate_refuses_bad_arguments_and_do_step_null_outputs(model3, unzipped3):
+    """fmi3InstantiateCoSimulation returns NULL for a NULL or empty instance name, a NULL or
+    wrong instantiation token, event mode asked for and intermediate variables asked for,
+    logging why (and nothing without a callback); with loggingOn it logs the version.
+    fmi3DoStep refuses a NULL for each of its four output arguments.
+    Verifies: SSP-FMI-23"""
+    from fmpy.fmi3 import fmi3IntermediateUpdateCallback, fmi3LogMessageCallback
+
+    a = Instance3(model3, unzipped3)
+    f, token = a.slave, model3.guid.encode()
+    one = (ctypes.c_uint32 * 1)(a.vr["status"])
+
+    def instantiate(name, token=token, event_mode=False, required=0, log=True, logging=False):
+        a.log.clear()
+        return f.fmi3InstantiateCoSimulation(name, token, b"", False, logging, event_mode, False, one, required,
+                                             None, f.logMessage if log else fmi3LogMessageCallback(),
+                                             fmi3IntermediateUpdateCallback())
+
+    for args, says in (((None,), "the instance name must not be empty"),
+                       ((b"",), "the instance name must not be empty"),
+                       ((b"x", None), "the instantiation token is not that of this FMU's modelDescription.xml"),
+                       ((b"x", b"{wrong}"), "the instantiation token is not that of this FMU's modelDescription.xml"),
+                       ((b"x", token, True), "this FMU has no event mode (hasEventMode=\"false\")"),
+                       ((b"x", token, False, 1), "this FMU provides no intermediate updates")):
+        assert not instantiate(*args)
+        assert a.log == [(FMI_ERROR, "logStatusError", f"fmi3InstantiateCoSimulation: {says}")], a.log
+    assert not instantiate(b"", log=False) and not a.log
+    logging = instantiate(b"logging", logging=True)
+    assert a.log == [(FMI_OK, "logAll", f"logging: fmi3InstantiateCoSimulation: sunsafepoint {C_LIBRARY_VERSION}")]
+    f.fmi3FreeInstance(logging)
+    assert a.initialize(NOMINAL) == FMI_OK
+    for k in range(4):
+        pointers = [ctypes.byref(ctypes.c_bool()) for _ in range(3)] + [ctypes.byref(ctypes.c_double())]
+        pointers[k] = None
+        refused(a, "fmi3DoStep", 0.0, 0.1, True, *pointers, says="NULL output argument")
+        assert a.initialize(NOMINAL) == FMI_OK
+    assert a.do_step(0.0, 0.1) == FMI_OK
+    a.free()
+
+
+def test_experiment_times_are_checked_and_the_stop_time_bounds_the_steps(new_instance):
+    """The start time must be finite, and a defined stop time finite and not before it
+    (fmi2SetupExperiment, fmi3EnterInitializationMode); an undefined stop time is not looked
+    at. Steps must start at the FMU's time, have a finite size > 0, and end by a defined
+    stop time (up to rounding): a step to it is taken, one beyond it refused.
+    Verifies: SSP-FMI-24"""
+    a = new_instance()
+
+    def experiment(start, stop_defined, stop):
+        if a.prefix == "fmi2":
+            return a.call("fmi2SetupExperiment", a.c, 0, 0.0, start, stop_defined, stop)
+        return a.call("fmi3EnterInitializationMode", a.c, False, 0.0, start, stop_defined, stop)
+
+    function = "fmi2SetupExperiment" if a.prefix == "fmi2" else "fmi3EnterInitializationMode"
+    says = "the start time must be finite and the stop time finite and not before it"
+    for start, stop_defined, stop in ((math.nan, False, 0.0), (math.inf, False, 0.0), (1.0, True, 0.5),
+                                      (1.0, True, math.inf), (1.0, True, math.nan)):
+        a.log.clear()
+        assert experiment(start, stop_defined, stop) == FMI_ERROR, (start, stop_defined, stop)
+        assert function in a.messages()[-1][2] and says in a.messages()[-1][2]
+        assert a.call(f"{a.prefix}Reset", a.c) == FMI_OK
+
+    def started(start, stop_defined, stop):
+        assert experiment(start, stop_defined, stop) == FMI_OK
+        if a.prefix == "fmi2":
+            assert a.call("fmi2EnterInitializationMode", a.c) == FMI_OK
+        a.set(start_values(NOMINAL))
+        assert a.call(f"{a.prefix}ExitInitializationMode", a.c) == FMI_OK
+        a.set_inputs((1.0, 0.0, 0.0), NOMINAL_OMEGA)
+
+    started(1.0, False, math.nan)  # no stop time: its value does not matter
+    assert a.do_step(1.0, 1e6) == FMI_OK
+    assert a.call(f"{a.prefix}Reset", a.c) == FMI_OK
+    started(1.0, True, 1.3)
+    assert a.do_step(1.0, 0.2) == FMI_OK
+    a.log.clear()
+    assert a.do_step(1.2, 0.2) == FMI_ERROR
+    assert "expected a step from t = 1.2 of finite size > 0 up to the stop time, got t = 1.2" in a.messages()[-1][2]
+    assert a.call(f"{a.prefix}Reset", a.c) == FMI_OK
+    started(1.0, True, 1.3)
+    assert a.do_step(1.0, 0.2) == FMI_OK and a.do_step(1.2, 0.1) == FMI_OK  # 1.2 + 0.1 rounds above 1.3
+    for t, h in ((1.3, math.inf), (1.3, 0.0), (1.4, 0.1)):
+        assert a.call(f"{a.prefix}Reset", a.c) == FMI_OK
+        started(1.3, False, 0.0)
+        a.log.clear()
+        assert a.do_step(t, h) == FMI_ERROR, (t, h)
+        message = a.messages()[-1][2]
+        assert "expected a step from t = 1.3 of finite size > 0, got" in message, message
+    a.free()
+
+
+def test_value_references_and_arrays_are_checked_before_anything_changes(new_instance):
+    """Get and set calls check their arrays and every value reference first: a count of
+    values other than of references (FMI 3.0), a NULL array with a count, a reference of
+    another variable type or of none, time (FMI 3.0 only: readable, the FMU's time, and not
+    settable; in FMI 2.0 no Real), and status (an output) as an integer to set; a refused
+    set changes no variable. Empty calls succeed.
+    Verifies: SSP-FMI-25"""
+    a = new_instance()
+    two = a.prefix == "fmi2"
+    get_real, set_real = ("fmi2GetReal", "fmi2SetReal") if two else ("fmi3GetFloat64", "fmi3SetFloat64")
+    set_int, get_int = ("fmi2SetInteger", "fmi2GetInteger") if two else ("fmi3SetInt32", "fmi3GetInt32")
+    real, integer = ("Real", "Integer") if two else ("Float64", "Int32")
+
+    def args(vr, values, n_values=None):
+        """The arrays and their counts: as many references as `vr` has (1 for NULL), and
+        in FMI 3.0 `n_values` values, by default as many as `values` has (1 for NULL)."""
+        nvr = 1 if vr is None else len(vr)
+        if n_values is None:
+            n_values = 1 if values is None else len(values)
+        return (vr, nvr, values) if two else (vr, nvr, values, n_values)
+
+    def vrs(*refs):
+        return (ctypes.c_uint32 * len(refs))(*refs)
+
+    def reals(*values):
+        return (ctypes.c_double * len(values))(*values)
+
+    assert a.initialize(NOMINAL) == FMI_OK
+    assert a.do_step(0.0, 0.25) == FMI_OK
+    refused(a, get_real, *args(vrs(a.vr["minUnitMag"]), None), says="got 1, or a NULL array")
+    assert a.initialize(NOMINAL) == FMI_OK
+    refused(a, set_real, *args(None, reals(1.0)), says="1 value references need 1 values")
+    assert a.initialize(NOMINAL) == FMI_OK
+    refused(a, get_real, *args(vrs(29 if two else 30), reals(0.0)),
+            says=f"{29 if two else 30} is not the value reference of a {real} variable")
+    assert a.initialize(NOMINAL) == FMI_OK
+    refused(a, get_int, *args(vrs(a.vr["status"], 5), (ctypes.c_int32 * 2)()),
+            says=f"5 is not the value reference of an {integer} variable")
+    assert a.initialize(NOMINAL) == FMI_OK
+    refused(a, set_int, *args(vrs(5), (ctypes.c_int32 * 1)()), says=f"5 is not the value reference of an {integer}")
+    assert a.initialize(NOMINAL) == FMI_OK
+    refused(a, set_int, *args(vrs(a.vr["status"]), (ctypes.c_int32 * 1)()), says="status is an output")
+    assert a.initialize(NOMINAL) == FMI_OK
+    assert a.call(set_int, a.c, *args(vrs(), (ctypes.c_int32 * 1)(), 0)) == FMI_OK
+    assert a.call(set_real, a.c, *args(vrs(), None, 0)) == FMI_OK
+    # A refused set writes nothing, not even the references before the refused one (the
+    # Error state allows reading).
+    assert a.call(set_real, a.c, *args(vrs(a.vr["minUnitMag"], a.vr["sunAngleErr"]), reals(0.5, 0.0))) == FMI_ERROR
+    assert "sunAngleErr is an output and cannot be set" in a.messages()[-1][2]
+    got = reals(-1.0)
+    assert a.call(get_real, a.c, *args(vrs(a.vr["minUnitMag"]), got)) == FMI_OK
+    assert got[0] == NOMINAL["minUnitMag"]
+    assert a.call(f"{a.prefix}Reset", a.c) == FMI_OK
+    if two:
+        a.free()
+        return
+    assert a.initialize(NOMINAL) == FMI_OK and a.do_step(0.0, 0.25) == FMI_OK
+    assert a.slave.getFloat64([29]) == [0.25]
+    refused(a, "fmi3GetFloat64", vrs(29), 1, reals(0.0, 0.0), 2, says="1 value references need 1 values")
+    assert a.initialize(NOMINAL) == FMI_OK
+    refused(a, "fmi3SetFloat64", vrs(29), 1, reals(1.0), 1, says="time is the independent variable")
+    a.free()
+
+
+def test_fmu_state_calls_refuse_null_foreign_and_malformed_states(new_instance):
+    """The FMU state functions of both standards refuse a NULL state pointer, a state of
+    another instance or none, a NULL size pointer, a NULL or wrong-sized buffer, and bytes
+    that are not a serialized state of this FMU (another standard's, another library
+    version's, another state size, a state machine state that is none or two); getting or
+    deserializing into an FMU state the instance handed out overwrites it; freeing a NULL
+    FMU state does nothing; states freed in any order are all released.
+    Verifies: SSP-FMI-26"""
+    a = new_instance()
+    p = a.prefix
+    fmu_state = ctypes.c_void_p
+    names = {"get": f"{p}GetFMUstate", "set": f"{p}SetFMUstate", "free": f"{p}FreeFMUstate",
+             "size": f"{p}SerializedFMUstateSize", "serialize": f"{p}SerializeFMUstate",
+             "deserialize": f"{p}DeSerializeFMUstate"}
+    if p == "fmi3":
+        names = {k: v.replace("FMUstate", "FMUState").replace("DeSerialize", "Deserialize") for k, v in names.items()}
+    byte = ctypes.c_char if p == "fmi2" else ctypes.c_uint8  # fmi2Byte, fmi3Byte
+
+    def as_buffer(data):
+        return (byte * len(data)).from_buffer_copy(data)
+
+    foreign = (ctypes.c_uint64 * 64)()
+    foreign_state = fmu_state(ctypes.addressof(foreign))
+    assert a.initialize(NOMINAL) == FMI_OK
+    refused(a, names["get"], None, says="NULL FMU state pointer")
+    refused(a, names["get"], ctypes.byref(fmu_state(ctypes.addressof(foreign))), says="not an FMU state of this")
+    refused(a, names["free"], None, says="NULL FMU state pointer")
+    refused(a, names["free"], ctypes.byref(fmu_state(ctypes.addressof(foreign))), says="not an FMU state of this")
+    assert a.call(names["free"], a.c, ctypes.byref(fmu_state())) == FMI_OK
+    first, second = fmu_state(), fmu_state()
+    assert a.call(names["get"], a.c, ctypes.byref(first)) == FMI_OK  # instantiated
+    assert a.initialize(NOMINAL) == FMI_OK
+    assert a.call(names["get"], a.c, ctypes.byref(second)) == FMI_OK  # step mode
+    size = ctypes.c_size_t()
+    refused(a, names["size"], foreign_state, ctypes.byref(size), says="not an FMU state of this")
+    refused(a, names["size"], second, None, says="NULL size pointer")
+    assert a.call(names["size"], a.c, second, ctypes.byref(size)) == FMI_OK
+    buffer = (byte * size.value)()
+    refused(a, names["serialize"], foreign_state, buffer, size.value, says="not an FMU state of this")
+    refused(a, names["serialize"], second, None, size.value, says=f"a buffer of {size.value} bytes is needed")
+    refused(a, names["serialize"], second, buffer, size.value - 1, says=f"is needed, got {size.value - 1}")
+    assert a.call(names["serialize"], a.c, second, buffer, size.value) == FMI_OK
+    serialized = bytes(buffer)
+    # The header: magic "SSPF", FMI version, reserved, library version, state size; the
+    # state's phase is the third int32 from its end: 4 (step mode) here.
+    magic, version, _, library, state_size = struct.unpack_from("<IHHII", serialized)
+    assert (magic, version, state_size) == (0x46505353, int(p[-1]), size.value - 16)
+    assert struct.unpack_from("<i", serialized, len(serialized) - 12)[0] == 4
+    refused(a, names["deserialize"], None, size.value, ctypes.byref(fmu_state()), says="NULL serialized state")
+
+    def edited(offset, form, value):
+        data = bytearray(serialized)
+        struct.pack_into(form, data, offset, value)
+        return bytes(data)
+
+    phase = len(serialized) - 12
+    for bad in (edited(4, "<H", 5 - int(p[-1])), edited(8, "<I", library + 1), edited(12, "<I", state_size - 8),
+                edited(phase, "<i", 0), edited(phase, "<i", 32), edited(phase, "<i", 6), edited(phase, "<i", -4)):
+        refused(a, names["deserialize"], as_buffer(bad), len(bad), ctypes.byref(fmu_state()),
+                says="not a serialized state of this FMU")
+    refused(a, names["deserialize"], as_buffer(serialized), len(serialized),
+            ctypes.byref(fmu_state(ctypes.addressof(foreign))), says="not an FMU state of this")
+    # Into a state handed out: `first` (instantiated) becomes the step-mode state.
+    assert a.call(names["deserialize"], a.c, as_buffer(serialized), len(serialized), ctypes.byref(first)) == FMI_OK
+    assert a.call(names["set"], a.c, first) == FMI_OK
+    assert a.do_step(0.0, 0.1) == FMI_OK
+    # Getting into a state handed out overwrites it: `second` now holds t = 0.1.
+    assert a.call(names["get"], a.c, ctypes.byref(second)) == FMI_OK
+    assert a.call(names["set"], a.c, first) == FMI_OK and a.do_step(0.0, 0.1) == FMI_OK
+    assert a.call(names["set"], a.c, second) == FMI_OK and a.do_step(0.1, 0.1) == FMI_OK
+    third = fmu_state()
+    assert a.call(names["get"], a.c, ctypes.byref(third)) == FMI_OK
+    freed = first.value
+    for state in (second, first, third):  # the middle of the list, its end, its head
+        assert a.call(names["free"], a.c, ctypes.byref(state)) == FMI_OK and not state.value
+    refused(a, names["set"], fmu_state(freed), says="not an FMU state of this")  # compared, not read
+    if p == "fmi2":
+        a.refuse_memory = True
+        refused(a, names["get"], ctypes.byref(fmu_state()), says="out of memory")
+        a.refuse_memory = False
+    a.free()
+    if p == "fmi2":
+        assert not a.live
+
+
+def test_fmi3_serialized_state_is_refused_by_the_fmi2_fmu(model, unzipped, model3, unzipped3):
+    """A serialized FMU state of one standard is refused by the other's FMU.
+    Verifies: SSP-FMI-26"""
+    two, three = Instance(model, unzipped), Instance3(model3, unzipped3)
+    assert two.initialize(NOMINAL) == FMI_OK and three.initialize(NOMINAL) == FMI_OK
+    from_two = two.slave.serializeFMUstate(two.slave.getFMUstate())
+    from_three = three.slave.serializeFMUState(three.slave.getFMUState())
+    assert len(from_two) == len(from_three)
+    assert two.call("deSerializeFMUstate", from_three) == FMI_ERROR
+    assert three.call("deserializeFMUState", from_two) == FMI_ERROR
+    assert "not a serialized state of this FMU" in two.log[-1][3] and "not a serialized state" in three.log[-1][2]
+    two.free()
+    three.free()
+
+
+FMI2_OK_WHEN_EMPTY = {f"fmi2{name}" for name in """SetDebugLogging Terminate Reset GetReal GetInteger GetBoolean
+    GetString SetReal SetInteger SetBoolean SetString GetDirectionalDerivative SetRealInputDerivatives
+    GetRealOutputDerivatives""".split()}
+FMI3_OK_WHEN_EMPTY = {f"fmi3{name}" for name in """SetDebugLogging Terminate Reset GetFloat32 GetFloat64 GetInt8
+    GetUInt8 GetInt16 GetUInt16 GetInt32 GetUInt32 GetInt64 GetUInt64 GetBoolean GetString GetBinary SetFloat32
+    SetFloat64 SetInt8 SetUInt8 SetInt16 SetUInt16 SetInt32 SetUInt32 SetInt64 SetUInt64 SetBoolean SetString
+    SetBinary GetClock SetClock GetIntervalDecimal GetIntervalFraction GetShiftDecimal GetShiftFraction
+    SetIntervalDecimal SetIntervalFraction SetShiftDecimal SetShiftFraction GetVariableDependencies
+    GetDirectionalDerivative GetAdjointDerivative GetOutputDerivatives""".split()}
+
+
+def zero_arguments(function):
+    """Arguments after the instance for an FMPy-loaded FMI function: NULL for every pointer,
+    zero for every number (so: no array, no count, time 0, step size 0)."""
+    arguments = []
+    for kind in function.argtypes[1:]:
+        code = getattr(kind, "_type_", None)
+        arguments.append(0 if isinstance(code, str) and code not in "zZP" else None)
+    return arguments
+
+
+@pytest.mark.parametrize("standard", ["fmi2", "fmi3"])
+def test_every_entry_point_refuses_a_null_instance_and_answers_empty_arguments(standard, model, unzipped, model3,
+                                                                              unzipped3):
+    """Every exported function that takes an instance returns fmi2Error/fmi3Error for a NULL
+    one, logging nothing (there is no instance to log through). Called on an instance in step
+    mode with no arrays, zero counts and zero numbers, each returns OK where it names no
+    variable and asks for nothing (the value, derivative and clock functions, SetDebugLogging,
+    Terminate, Reset: FMI2_OK_WHEN_EMPTY, FMI3_OK_WHEN_EMPTY), and otherwise fmi2Error/fmi3Error
+    with an error that names it (a state not allowed, a NULL pointer, a step of size 0, a
+    function not provided).
+    Verifies: SSP-FMI-9, SSP-FMI-20"""
+    a = Instance(model, unzipped) if standard == "fmi2" else Instance3(model3, unzipped3)
+    takes_no_instance = {f"{standard}{name}" for name in ("GetTypesPlatform", "GetVersion", "Instantiate",
+                                                           "FreeInstance", "InstantiateCoSimulation",
+                                                           "InstantiateModelExchange",
+                                                           "InstantiateScheduledExecution")}
+    functions = {name: f for name, f in a.slave._functions.items() if name not in takes_no_instance}
+    assert len(functions) == (30 if standard == "fmi2" else 70)  # every export but these
+    ok = set()
+    for name, function in sorted(functions.items()):
+        a.log.clear()
+        assert function(None, *zero_arguments(function)) == FMI_ERROR, name
+        assert not a.log, name
+        assert a.initialize(NOMINAL) == FMI_OK
+        status = function(a.c, *zero_arguments(function))
+        if status == FMI_OK:
+            ok.add(name)
+        else:
+            assert status == FMI_ERROR, name
+            level, category, message = a.messages()[-1]
+            assert (level, category) == (FMI_ERROR, "logStatusError") and name in message, (name, message)
+        assert a.call(f"{standard}Reset", a.c) == FMI_OK
+    assert ok == (FMI2_OK_WHEN_EMPTY if standard == "fmi2" else FMI3_OK_WHEN_EMPTY)
+    a.free()
+
+
+def test_fmi2_status_queries(model, unzipped):
+    """fmi2GetStatus, fmi2GetIntegerStatus and fmi2GetStringStatus return fmi2Discard
+    (nothing is asynchronous); fmi2GetRealStatus gives fmi2LastSuccessfulTime and
+    fmi2GetBooleanStatus fmi2Terminated (false), fmi2Discard for the other kinds; each
+    refuses a NULL value pointer and the state instantiated with fmi2Error, logged.
+    Verifies: SSP-FMI-9"""
+    DO_STEP_STATUS, PENDING_STATUS, LAST_SUCCESSFUL_TIME, TERMINATED = range(4)
+    a = Instance(model, unzipped)
+    integer, real, boolean, string = ctypes.c_int(), ctypes.c_double(), ctypes.c_int(7), ctypes.c_char_p()
+    queries = {"fmi2GetStatus": integer, "fmi2GetRealStatus": real, "fmi2GetIntegerStatus": integer,
+               "fmi2GetBooleanStatus": boolean, "fmi2GetStringStatus": string}
+    for function, value in queries.items():
+        refused(a, function, DO_STEP_STATUS, ctypes.byref(value), says="must not be called in state instantiated")
+        assert a.initialize(NOMINAL) == FMI_OK
+        refused(a, function, DO_STEP_STATUS, None, says="NULL value pointer")
+    assert a.initialize(NOMINAL) == FMI_OK and a.do_step(0.0, 0.375) == FMI_OK
+    for function, value in queries.items():
+        for kind in range(4):
+            answered = (function, kind) in {("fmi2GetRealStatus", LAST_SUCCESSFUL_TIME),
+                                            ("fmi2GetBooleanStatus", TERMINATED)}
+            assert a.call(function, a.c, kind, ctypes.byref(value)) == (FMI_OK if answered else FMI_DISCARD)
+    assert real.value == 0.375 and boolean.value == 0
+    assert a.call("fmi2Terminate", a.c) == FMI_OK
+    assert a.call("fmi2GetRealStatus", a.c, LAST_SUCCESSFUL_TIME, ctypes.byref(real)) == FMI_OK
+    a.free()
