@@ -1,19 +1,20 @@
 #!/usr/bin/env bash
 # MC/DC of the C the FMUs are made of (every .c and .h under fmu/), by the tests that already
 # drive the FMUs: tests/python/test_fmu.py through FMPy (FMI 2.0 and 3.0) and
-# c_tests/windows/fmu_master.c (the FMI 2.0 master of the Windows stage, here against the
-# linux64 binary).
+# c_tests/windows/fmu_master.c (the master of the Windows stage, here against each FMU's
+# Linux binary).
 #
 # Usage: bash .ci/fmu_mcdc.sh        (after `bash .ci/test-all.sh` set up .venv: FMPy, cmake)
 #
 # The FMU targets are built by the project's CMake (whatever sources fmu/CMakeLists.txt
 # compiles into them) with Debian's clang-22 and -fprofile-instr-generate -fcoverage-mapping
 # -fcoverage-mcdc, in build/fmu-mcdc; the tests run on those FMUs with LLVM_PROFILE_FILE set,
-# and llvm-cov-22 reports MC/DC per file (`report --show-mcdc-summary`) and lists each
-# condition whose independence pair no test showed (`show --show-mcdc`, build/fmu-mcdc/mcdc.txt).
-# A .c under fmu/ that is compiled into no FMU fails the run. Installs clang-22, its profile
-# runtime (libclang-rt-22-dev) and llvm-22
-# if missing.
+# and llvm-cov-22 reports per file (`report --show-mcdc-summary --show-branch-summary`,
+# build/fmu-mcdc/report.txt) and lists every condition's independence pair and every branch's
+# counts (`show --show-mcdc --show-branches=count`, build/fmu-mcdc/mcdc.txt). The run fails
+# unless every MC/DC condition and every branch outcome is covered or a justified exception
+# of docs/verification.md (.ci/fmu_mcdc.py), and when a .c under fmu/ is compiled into no
+# FMU. Installs clang-22, its profile runtime (libclang-rt-22-dev) and llvm-22 if missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=$PWD/build/fmu-mcdc

@@ -80,7 +80,7 @@ static fmi2Component refuse(const fmi2CallbackFunctions *functions, fmi2String i
 fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
                               fmi2String fmuResourceLocation, const fmi2CallbackFunctions *functions,
                               fmi2Boolean visible, fmi2Boolean loggingOn) {
-    Component *c;
+    Component standard; /* the fields of this standard, for the core to copy */
     (void)fmuResourceLocation;
     (void)visible;
     if (functions == NULL || functions->allocateMemory == NULL || functions->freeMemory == NULL) return NULL;
@@ -91,12 +91,9 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     if (fmuGUID == NULL || strcmp(fmuGUID, SUNSAFEPOINT_FMU_GUID) != 0) {
         return refuse(functions, instanceName, "the GUID is not that of this FMU's modelDescription.xml");
     }
-    c = (Component *)fmu_instantiate(sizeof(Component), instanceName, 2, functions->allocateMemory,
-                                     functions->freeMemory, emit, loggingOn);
-    if (c == NULL) return NULL;
-    c->functions = *functions;
-    fmu_log(&c->core, FMU_OK, LOG_ALL, "fmi2Instantiate: sunsafepoint %s", SUNSAFEPOINT_VERSION_STRING);
-    return c;
+    standard.functions = *functions;
+    return fmu_instantiate(&standard.core, sizeof standard, "fmi2Instantiate", instanceName, 2,
+                           functions->allocateMemory, functions->freeMemory, emit, loggingOn);
 }
 
 void fmi2FreeInstance(fmi2Component instance) {

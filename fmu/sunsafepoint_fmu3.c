@@ -102,7 +102,7 @@ fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName, fmi3String ins
                                          fmi3InstanceEnvironment instanceEnvironment,
                                          fmi3LogMessageCallback logMessage,
                                          fmi3IntermediateUpdateCallback intermediateUpdate) {
-    Instance *c;
+    Instance standard; /* the fields of this standard, for the core to copy */
     char text[160];
     const char *why = refusal(instanceName, instantiationToken, eventModeUsed, nRequiredIntermediateVariables);
     (void)resourcePath;
@@ -117,12 +117,10 @@ fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName, fmi3String ins
         }
         return NULL;
     }
-    c = (Instance *)fmu_instantiate(sizeof(Instance), instanceName, 3, calloc, free, emit, loggingOn);
-    if (c == NULL) return NULL;
-    c->environment = instanceEnvironment;
-    c->logMessage = logMessage;
-    fmu_log(&c->core, FMU_OK, LOG_ALL, "fmi3InstantiateCoSimulation: sunsafepoint %s", SUNSAFEPOINT_VERSION_STRING);
-    return c;
+    standard.environment = instanceEnvironment;
+    standard.logMessage = logMessage;
+    return fmu_instantiate(&standard.core, sizeof standard, "fmi3InstantiateCoSimulation", instanceName, 3, calloc,
+                           free, emit, loggingOn);
 }
 
 void fmi3FreeInstance(fmi3Instance instance) {

@@ -54,13 +54,15 @@ static void start_state(FmuState *s) {
     s->phase = PHASE_INSTANTIATED;
 }
 
-FmuInstance *fmu_instantiate(size_t size, const char *name, int fmiVersion, FmuAllocate *allocate,
-                             FmuRelease *release, FmuEmit *emit, int loggingOn) {
+FmuInstance *fmu_instantiate(const FmuInstance *standard, size_t size, const char *function, const char *name,
+                             int fmiVersion, FmuAllocate *allocate, FmuRelease *release, FmuEmit *emit,
+                             int loggingOn) {
     FmuInstance *c = (FmuInstance *)allocate(1, size);
     size_t length = strlen(name) + 1;
     int k;
     if (c == NULL) return NULL;
-    memset(c, 0, size);
+    memset(c, 0, sizeof *c);
+    memcpy((char *)c + sizeof *c, (const char *)standard + sizeof *c, size - sizeof *c);
     c->name = (char *)allocate(length, 1);
     if (c->name == NULL) {
         release(c);
@@ -75,6 +77,7 @@ FmuInstance *fmu_instantiate(size_t size, const char *name, int fmiVersion, FmuA
     c->loggingOn = loggingOn != 0;
     for (k = 0; k < LOG_CATEGORY_COUNT; k++) c->categoryOn[k] = c->loggingOn;
     start_state(&c->state);
+    fmu_log(c, FMU_OK, LOG_ALL, "%s: sunsafepoint %s", function, SUNSAFEPOINT_VERSION_STRING);
     return c;
 }
 

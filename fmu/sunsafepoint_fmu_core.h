@@ -103,10 +103,13 @@ struct FmuInstance {
 #define PRINTF_LIKE(f, a)
 #endif
 
-/* An instance of `size` bytes (the standard's struct, FmuInstance first) from `allocate`,
- * with a copy of `name`, in the state instantiated; NULL if memory runs out. */
-FmuInstance *fmu_instantiate(size_t size, const char *name, int fmiVersion, FmuAllocate *allocate,
-                             FmuRelease *release, FmuEmit *emit, int loggingOn);
+/* An instance of the standard's struct (FmuInstance first, `size` bytes) from `allocate`:
+ * the standard's fields after the FmuInstance copied from `standard`, a struct of that
+ * type, and a copy of `name`; in the state instantiated, its creation logged as `function`'s
+ * debug message. NULL if memory runs out. */
+FmuInstance *fmu_instantiate(const FmuInstance *standard, size_t size, const char *function, const char *name,
+                             int fmiVersion, FmuAllocate *allocate, FmuRelease *release, FmuEmit *emit,
+                             int loggingOn);
 /* Frees the instance and the FMU states it handed out. A freed instance must not be passed
  * again: the standards leave that to the caller, and nothing here reads freed memory. */
 void fmu_free(FmuInstance *c);

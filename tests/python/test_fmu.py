@@ -1354,7 +1354,9 @@ def test_fmi2_instantiate_refuses_missing_callbacks_names_and_guids_and_survives
 def test_fmi3_instantiate_refuses_bad_arguments_and_do_step_null_outputs(model3, unzipped3):
     """fmi3InstantiateCoSimulation returns NULL for a NULL or empty instance name, a NULL or
     wrong instantiation token, event mode asked for and intermediate variables asked for,
-    logging why (and nothing without a callback); with loggingOn it logs the version.
+    logging why (and nothing without a callback); with loggingOn it logs the version. An
+    instance without a callback logs nothing. Model Exchange and Scheduled Execution are
+    refused, logged when there is a callback.
     fmi3DoStep refuses a NULL for each of its four output arguments.
     Verifies: SSP-FMI-23"""
     from fmpy.fmi3 import fmi3IntermediateUpdateCallback, fmi3LogMessageCallback
@@ -1378,6 +1380,18 @@ def test_fmi3_instantiate_refuses_bad_arguments_and_do_step_null_outputs(model3,
         assert not instantiate(*args)
         assert a.log == [(FMI_ERROR, "logStatusError", f"fmi3InstantiateCoSimulation: {says}")], a.log
     assert not instantiate(b"", log=False) and not a.log
+    quiet = instantiate(b"quiet", log=False)  # errors go nowhere without a callback
+    assert quiet and a.call("fmi3EnterEventMode", quiet) == FMI_ERROR and not a.log
+    f.fmi3FreeInstance(quiet)
+    for other in ("fmi3InstantiateModelExchange", "fmi3InstantiateScheduledExecution"):
+        function = f._functions[other]
+        arguments = null_arguments(function.argtypes, 0)
+        arguments[:2] = [b"x", token]
+        assert not function(*arguments) and not a.log, other  # NULL logMessage (argument 7)
+        arguments[6] = f.logMessage
+        assert not function(*arguments)
+        assert a.log == [(FMI_ERROR, "logStatusError", f"{other}: this FMU supports Co-Simulation only")]
+        a.log.clear()
     logging = instantiate(b"logging", logging=True)
     assert a.log == [(FMI_OK, "logAll", f"logging: fmi3InstantiateCoSimulation: sunsafepoint {C_LIBRARY_VERSION}")]
     f.fmi3FreeInstance(logging)
@@ -1475,9 +1489,10 @@ def test_value_references_and_arrays_are_checked_before_anything_changes(new_ins
     assert a.initialize(NOMINAL) == FMI_OK
     refused(a, set_real, *args(None, reals(1.0)), says="1 value references need 1 values")
     assert a.initialize(NOMINAL) == FMI_OK
-    refused(a, get_real, *args(vrs(29 if two else 30), reals(0.0)),
-            says=f"{29 if two else 30} is not the value reference of a {real} variable")
-    assert a.initialize(NOMINAL) == FMI_OK
+    for function in (get_real, set_real):
+        refused(a, function, *args(vrs(29 if two else 30), reals(0.0)),
+                says=f"{29 if two else 30} is not the value reference of a {real} variable")
+        assert a.initialize(NOMINAL) == FMI_OK
     refused(a, get_int, *args(vrs(a.vr["status"], 5), (ctypes.c_int32 * 2)()),
             says=f"5 is not the value reference of an {integer} variable")
     assert a.initialize(NOMINAL) == FMI_OK
@@ -1606,60 +1621,113 @@ def test_fmi3_serialized_state_is_refused_by_the_fmi2_fmu(model, unzipped, model
     three.free()
 
 
-FMI2_OK_WHEN_EMPTY = {f"fmi2{name}" for name in """SetDebugLogging Terminate Reset GetReal GetInteger GetBoolean
-    GetString SetReal SetInteger SetBoolean SetString GetDirectionalDerivative SetRealInputDerivatives
-    GetRealOutputDerivatives""".split()}
-FMI3_OK_WHEN_EMPTY = {f"fmi3{name}" for name in """SetDebugLogging Terminate Reset GetFloat32 GetFloat64 GetInt8
-    GetUInt8 GetInt16 GetUInt16 GetInt32 GetUInt32 GetInt64 GetUInt64 GetBoolean GetString GetBinary SetFloat32
-    SetFloat64 SetInt8 SetUInt8 SetInt16 SetUInt16 SetInt32 SetUInt32 SetInt64 SetUInt64 SetBoolean SetString
-    SetBinary GetClock SetClock GetIntervalDecimal GetIntervalFraction GetShiftDecimal GetShiftFraction
-    SetIntervalDecimal SetIntervalFraction SetShiftDecimal SetShiftFraction GetVariableDependencies
-    GetDirectionalDerivative GetAdjointDerivative GetOutputDerivatives""".split()}
-
-
-def zero_arguments(function):
-    """Arguments after the instance for an FMPy-loaded FMI function: NULL for every pointer,
-    zero for every number (so: no array, no count, time 0, step size 0)."""
+def null_arguments(kinds, count):
+    """Arguments of the ctypes types `kinds`: NULL for every pointer and callback, `count`
+    for every size_t (every array count), zero for every other number (time 0, step size 0,
+    value reference 0, false)."""
     arguments = []
-    for kind in function.argtypes[1:]:
+    for kind in kinds:
         code = getattr(kind, "_type_", None)
-        arguments.append(0 if isinstance(code, str) and code not in "zZP" else None)
+        if isinstance(kind, type) and issubclass(kind, ctypes._CFuncPtr):
+            arguments.append(kind())
+        elif not isinstance(code, str) or code in "zZP":
+            arguments.append(None)
+        else:
+            arguments.append(count if kind is ctypes.c_size_t else 0)
     return arguments
 
 
+def plain_arguments(function, count):
+    """null_arguments for an FMPy-loaded FMI function, after its instance argument."""
+    return null_arguments(function.argtypes[1:], count)
+
+
+def sweep(a, functions, count):
+    """Calls every function on a fresh instance brought to each state: instantiated, step
+    mode (initialized), terminated. Returns {state: the functions that returned OK}; every
+    other call returned fmi2Error/fmi3Error with an error naming the function logged."""
+    p = a.prefix
+    states = {"instantiated": lambda: None,
+              "step mode": lambda: a.initialize(NOMINAL),
+              "terminated": lambda: (a.initialize(NOMINAL), a.call(f"{p}Terminate", a.c))}
+    ok = {}
+    for state, reach in states.items():
+        ok[state] = set()
+        for name, function in sorted(functions.items()):
+            reach()
+            a.log.clear()
+            status = function(a.c, *plain_arguments(function, count))
+            if status == FMI_OK:
+                ok[state].add(name)
+            else:
+                assert status == FMI_ERROR, (state, name, status)
+                level, category, message = a.messages()[-1]
+                assert (level, category) == (FMI_ERROR, "logStatusError") and name in message, (name, message)
+            assert a.call(f"{p}Reset", a.c) == FMI_OK
+    return ok
+
+
+FMI2_VALUES = {f"fmi2{kind}{t}" for kind in ("Get", "Set") for t in ("Real", "Integer", "Boolean", "String")}
+FMI3_TYPED = ("Float32 Float64 Int8 UInt8 Int16 UInt16 Int32 UInt32 Int64 UInt64 Boolean String Binary Clock "
+              "IntervalDecimal IntervalFraction ShiftDecimal ShiftFraction").split()
+FMI3_VALUES = {f"fmi3{kind}{t}" for kind in ("Get", "Set") for t in FMI3_TYPED}
+FMI2_NOT_PROVIDED = {"fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives"}
+FMI3_NOT_PROVIDED = {"fmi3GetVariableDependencies", "fmi3GetDirectionalDerivative", "fmi3GetAdjointDerivative",
+                     "fmi3GetOutputDerivatives"}
+
+
 @pytest.mark.parametrize("standard", ["fmi2", "fmi3"])
-def test_every_entry_point_refuses_a_null_instance_and_answers_empty_arguments(standard, model, unzipped, model3,
-                                                                              unzipped3):
+def test_every_entry_point_refuses_a_null_instance_and_answers_in_each_state(standard, model, unzipped, model3,
+                                                                            unzipped3):
     """Every exported function that takes an instance returns fmi2Error/fmi3Error for a NULL
-    one, logging nothing (there is no instance to log through). Called on an instance in step
-    mode with no arrays, zero counts and zero numbers, each returns OK where it names no
-    variable and asks for nothing (the value, derivative and clock functions, SetDebugLogging,
-    Terminate, Reset: FMI2_OK_WHEN_EMPTY, FMI3_OK_WHEN_EMPTY), and otherwise fmi2Error/fmi3Error
-    with an error that names it (a state not allowed, a NULL pointer, a step of size 0, a
-    function not provided).
+    one, logging nothing (there is no instance to log through); fmi2FreeInstance and
+    fmi3FreeInstance ignore NULL; GetVersion (and fmi2GetTypesPlatform) name the standard
+    (and its default types). Called in the states instantiated, step mode and
+    terminated with NULL arrays and zero numbers, each returns OK exactly where it may be
+    called in that state and asks for nothing: the value functions (FMI 2.0's Real and
+    Integer ones only where the state machine allows them), the functions not provided
+    when asked for nothing, SetDebugLogging, Reset, and in their states SetupExperiment,
+    EnterInitializationMode and Terminate; and otherwise fmi2Error/fmi3Error, with an error
+    that names the function (a state not allowed, a NULL pointer, a step of size 0, a
+    function not provided). With counts of 1 and NULL arrays, only Reset and the state
+    machine's steps succeed.
     Verifies: SSP-FMI-9, SSP-FMI-20"""
-    a = Instance(model, unzipped) if standard == "fmi2" else Instance3(model3, unzipped3)
+    two = standard == "fmi2"
+    a = Instance(model, unzipped) if two else Instance3(model3, unzipped3)
     takes_no_instance = {f"{standard}{name}" for name in ("GetTypesPlatform", "GetVersion", "Instantiate",
                                                            "FreeInstance", "InstantiateCoSimulation",
                                                            "InstantiateModelExchange",
                                                            "InstantiateScheduledExecution")}
     functions = {name: f for name, f in a.slave._functions.items() if name not in takes_no_instance}
-    assert len(functions) == (30 if standard == "fmi2" else 70)  # every export but these
-    ok = set()
+    assert len(functions) == (30 if two else 70)  # every export but those
     for name, function in sorted(functions.items()):
-        a.log.clear()
-        assert function(None, *zero_arguments(function)) == FMI_ERROR, name
-        assert not a.log, name
-        assert a.initialize(NOMINAL) == FMI_OK
-        status = function(a.c, *zero_arguments(function))
-        if status == FMI_OK:
-            ok.add(name)
-        else:
-            assert status == FMI_ERROR, name
-            level, category, message = a.messages()[-1]
-            assert (level, category) == (FMI_ERROR, "logStatusError") and name in message, (name, message)
-        assert a.call(f"{standard}Reset", a.c) == FMI_OK
-    assert ok == (FMI2_OK_WHEN_EMPTY if standard == "fmi2" else FMI3_OK_WHEN_EMPTY)
+        assert function(None, *plain_arguments(function, 0)) == FMI_ERROR, name
+    assert not a.log
+    a.slave._functions[f"{standard}FreeInstance"](None)
+    assert a.slave._functions[f"{standard}GetVersion"]() == (b"2.0" if two else b"3.0")
+    if two:
+        assert a.slave._functions["fmi2GetTypesPlatform"]() == b"default"
+    common = {f"{standard}SetDebugLogging", f"{standard}Reset"}
+    if two:
+        gettable = {f"fmi2Get{t}" for t in ("Real", "Integer", "Boolean", "String")}
+        settable = FMI2_VALUES - gettable
+        want = {"instantiated": common | settable | FMI2_NOT_PROVIDED | {"fmi2SetupExperiment",
+                                                                         "fmi2EnterInitializationMode"},
+                "step mode": common | FMI2_VALUES | FMI2_NOT_PROVIDED | {"fmi2Terminate"},
+                "terminated": common | gettable | FMI2_NOT_PROVIDED}
+        with_counts = {"instantiated": {"fmi2Reset", "fmi2SetupExperiment", "fmi2EnterInitializationMode"},
+                       "step mode": {"fmi2Reset", "fmi2Terminate"}, "terminated": {"fmi2Reset"}}
+    else:
+        stateful = {"fmi3GetFloat64", "fmi3SetFloat64", "fmi3GetInt32", "fmi3SetInt32"}
+        free_values = FMI3_VALUES - stateful
+        want = {"instantiated": common | free_values | FMI3_NOT_PROVIDED | {"fmi3SetFloat64", "fmi3SetInt32",
+                                                                              "fmi3EnterInitializationMode"},
+                "step mode": common | FMI3_VALUES | FMI3_NOT_PROVIDED | {"fmi3Terminate"},
+                "terminated": common | free_values | FMI3_NOT_PROVIDED | {"fmi3GetFloat64", "fmi3GetInt32"}}
+        with_counts = {"instantiated": {"fmi3Reset", "fmi3EnterInitializationMode"},
+                       "step mode": {"fmi3Reset", "fmi3Terminate"}, "terminated": {"fmi3Reset"}}
+    assert sweep(a, functions, 0) == want
+    assert sweep(a, functions, 1) == with_counts
     a.free()
 
 
