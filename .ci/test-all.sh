@@ -20,7 +20,8 @@
 #             llvm-profdata-22 and llvm-cov-22 (100 %, exceptions justified in
 #             docs/verification.md; the per-file table by .ci/structural_coverage.py), after
 #             the check that every decision is shown to MC/DC (.ci/mcdc_decisions.py); then
-#             MC/DC of the FMUs' C with clang-22 (.ci/fmu_mcdc.sh, reported)
+#             MC/DC and branches of the FMUs' C with clang-22 (.ci/fmu_mcdc.sh, 100 %,
+#             exceptions justified in docs/verification.md)
 #
 # `bash .ci/test-all.sh` runs them all and then checks that the working tree is as clean as
 # it was (no lockfile or generated file changed, nothing untracked that .gitignore does not
@@ -186,7 +187,7 @@ for line in open(sys.argv[1]):
     llvm-cov-22 export --format=lcov "${report[@]}" > "$dir/lcov.info"
     llvm-cov-22 export --format=text "${report[@]}" > "$dir/coverage.json"
     python3 .ci/structural_coverage.py "$dir/lcov.info" "$dir/coverage.json" docs/verification.md "${sources[@]}"
-    step "coverage: MC/DC of the FMUs' C (fmu/) by the tests that drive them (clang-22 -fcoverage-mcdc; reported, docs/verification.md)"
+    step "coverage: MC/DC and branches of the FMUs' C (fmu/) by the tests that drive them (clang-22 -fcoverage-mcdc; 100 %, docs/verification.md)"
     bash .ci/fmu_mcdc.sh
 }
 
