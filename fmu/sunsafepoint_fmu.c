@@ -91,6 +91,7 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     if (fmuGUID == NULL || strcmp(fmuGUID, SUNSAFEPOINT_FMU_GUID) != 0) {
         return refuse(functions, instanceName, "the GUID is not that of this FMU's modelDescription.xml");
     }
+    memset(&standard, 0, sizeof standard);
     standard.functions = *functions;
     return fmu_instantiate(&standard.core, sizeof standard, "fmi2Instantiate", instanceName, 2,
                            functions->allocateMemory, functions->freeMemory, emit, loggingOn);

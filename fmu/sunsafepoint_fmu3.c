@@ -117,6 +117,7 @@ fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName, fmi3String ins
         }
         return NULL;
     }
+    memset(&standard, 0, sizeof standard);
     standard.environment = instanceEnvironment;
     standard.logMessage = logMessage;
     return fmu_instantiate(&standard.core, sizeof standard, "fmi3InstantiateCoSimulation", instanceName, 3, calloc,
