@@ -29,13 +29,13 @@ typedef struct {
 } Component;
 
 /* The message goes to the logger with its '%' doubled, so that loggers that format it and
- * loggers that print it as it is both show it. */
+ * loggers that print it as it is both show it: twice its size holds it whole. */
 static void emit(const FmuInstance *core, FmuStatus status, const char *category, const char *message) {
     const Component *c = (const Component *)core;
-    char escaped[1024];
+    char escaped[2 * FMU_MESSAGE_SIZE];
     size_t i, j = 0;
     if (c->functions.logger == NULL) return;
-    for (i = 0; message[i] != '\0' && j + 2 < sizeof escaped; i++) {
+    for (i = 0; message[i] != '\0'; i++) {
         if (message[i] == '%') escaped[j++] = '%';
         escaped[j++] = message[i];
     }
@@ -80,7 +80,7 @@ static fmi2Component refuse(const fmi2CallbackFunctions *functions, fmi2String i
 fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2String fmuGUID,
                               fmi2String fmuResourceLocation, const fmi2CallbackFunctions *functions,
                               fmi2Boolean visible, fmi2Boolean loggingOn) {
-    Component *c;
+    Component standard; /* the fields of this standard, for the core to copy */
     (void)fmuResourceLocation;
     (void)visible;
     if (functions == NULL || functions->allocateMemory == NULL || functions->freeMemory == NULL) return NULL;
@@ -91,12 +91,10 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     if (fmuGUID == NULL || strcmp(fmuGUID, SUNSAFEPOINT_FMU_GUID) != 0) {
         return refuse(functions, instanceName, "the GUID is not that of this FMU's modelDescription.xml");
     }
-    c = (Component *)fmu_instantiate(sizeof(Component), instanceName, 2, functions->allocateMemory,
-                                     functions->freeMemory, emit, loggingOn);
-    if (c == NULL) return NULL;
-    c->functions = *functions;
-    fmu_log(&c->core, FMU_OK, LOG_ALL, "fmi2Instantiate: sunsafepoint %s", SUNSAFEPOINT_VERSION_STRING);
-    return c;
+    memset(&standard, 0, sizeof standard);
+    standard.functions = *functions;
+    return fmu_instantiate(&standard.core, sizeof standard, "fmi2Instantiate", instanceName, 2,
+                           functions->allocateMemory, functions->freeMemory, emit, loggingOn);
 }
 
 void fmi2FreeInstance(fmi2Component instance) {
