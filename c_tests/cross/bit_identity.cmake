@@ -1,5 +1,6 @@
 # cross.bit_identity: runs the target's cross_check under the emulator and compares its
-# output with the host's line for line: every case's hash, the memo checks and the summary.
+# output with the host's line for line: every case's hash, the memo and policy checks and the
+# summary.
 #   cmake -DEMULATOR=<command, |-separated> -DPROGRAM=<cross_check> -DREFERENCE=<host output>
 #         -DOUTPUT=<target output> -P bit_identity.cmake
 string(REPLACE "|" ";" _emulator "${EMULATOR}")
@@ -12,6 +13,12 @@ list(LENGTH _cases _cases)
 set(_memo ${_target})
 list(FILTER _memo INCLUDE REGEX "^memo check .*: PASSED$")
 list(LENGTH _memo _memo)
+set(_policy ${_target})
+list(FILTER _policy INCLUDE REGEX "^policy check .*: PASSED$")
+list(LENGTH _policy _policy)
+set(_policy_all ${_host})
+list(FILTER _policy_all INCLUDE REGEX "^policy check ")
+list(LENGTH _policy_all _policy_all)
 list(LENGTH _host _host_lines)
 list(LENGTH _target _target_lines)
 if(_cases EQUAL 0)
@@ -28,4 +35,4 @@ endforeach()
 if(NOT _status EQUAL 0 OR NOT _host_lines EQUAL _target_lines)
   message(FATAL_ERROR "exit status ${_status}, ${_target_lines} lines against the host's ${_host_lines}")
 endif()
-message("memo checks ${_memo}/14 passed, ${_cases} cases bit-identical to x86-64")
+message("memo checks ${_memo}/14 passed, policy checks ${_policy}/${_policy_all} passed, ${_cases} cases bit-identical to x86-64")

@@ -4,18 +4,24 @@
  * 1. The memo checks 1-7 (c_tests/memo/check*.c) through both update entry points, with the
  *    memo's 1e-12 absolute tolerance per component, without libm: the expected values are
  *    the memo's closed forms (tan(pi/8) = sqrt(2) - 1, by Newton's iteration here).
- * 2. A deterministic set of CASES cases, drawn with an integer PRNG (xorshift64): random
+ * 2. The policy checks: a misaligned config, sun message or rate message, each alone and
+ *    by each of 1 to 7 bytes, through both update entry points (and the config through
+ *    reset), must be refused with SUNSAFEPOINT_STATUS_MISALIGNED_POINTER with nothing
+ *    written; SunSafePoint_statusName must name each status as the header spells it and
+ *    answer "SUNSAFEPOINT_STATUS_UNKNOWN" for values that are none. One line per check.
+ * 3. A deterministic set of CASES cases, drawn with an integer PRNG (xorshift64): random
  *    configs (edited in place after reset in some cases), sun headings and body rates from
- *    subnormal to near overflow, NaN, infinite and subnormal bit patterns, NULL and
- *    misaligned pointers, both entry points, one to three updates per case. For each case
- *    it prints the case number and a 64-bit FNV-1a hash of every status and every output
- *    and config value (bit patterns as uint64 values, so byte order does not matter), and
- *    checks on the spot the status rule: a refused update left the output and the config
+ *    subnormal to near overflow, NaN, infinite and subnormal bit patterns, NULL pointers
+ *    and a misaligned output message, both entry points, one to three updates per case.
+ *    For each case it prints the case number and a 64-bit FNV-1a hash of every status and
+ *    every output and config value (bit patterns as uint64 values, so byte order does not
+ *    matter), and checks on the spot the status rule: a refused update left the output and the config
  *    untouched, and a non-finite sun heading gave the no-sun guidance. cross.bit_identity
  *    (bit_identity.cmake) compares the target's lines with the host's: every bit must be
  *    the same.
- * 3. A summary: the status and branch counts (each must be non-zero, so the set keeps
- *    covering every status and branch) and a hash of all case hashes.
+ * 4. A summary of the cases: the status and branch counts (each must be non-zero, so the
+ *    set keeps covering every status and branch; the policy checks are not counted) and a
+ *    hash of all case hashes.
  *
  * No libm, no libc maths: only integer operations and the four IEEE basic operations,
  * which are correctly rounded on every target (build with -ffp-contract=off).
@@ -227,8 +233,189 @@ static void memo_checks(void) {
         }
     }
     if (SunSafePoint_version() != SUNSAFEPOINT_VERSION) fail("SunSafePoint_version() != SUNSAFEPOINT_VERSION");
-    if (!same_string(SunSafePoint_statusName(SUNSAFEPOINT_STATUS_NOT_RESET), "SUNSAFEPOINT_STATUS_NOT_RESET"))
-        fail("SunSafePoint_statusName(SUNSAFEPOINT_STATUS_NOT_RESET)");
+}
+
+/* ---- The policy checks: misaligned inputs, status names ------------------------------
+ *
+ * What the random cases never draw, fixed here so that every image runs it: the refusal of
+ * a misaligned config, sun message and rate message (the cases misalign only the output),
+ * and the status names, unknown values included. Without them, those checks and the unknown
+ * name would be library code that no run on a target executes (the object-code coverage of
+ * docs/verification.md, "Object code on the Cortex-M4F", reads this program's run there).
+ *
+ * The policy (docs/input-policy.md, include/sunsafepoint.h): every struct of the header is
+ * 8-byte aligned; a pointer that is not gets SUNSAFEPOINT_STATUS_MISALIGNED_POINTER and
+ * nothing is read or written. Each pointer is misaligned alone, by each of 1 to 7 bytes (4
+ * is where a 32-bit target's 4-byte alignment would put a struct), holding a copy of a
+ * message or config that the same call accepts when aligned, so that the alignment alone
+ * makes the difference; and nothing may change: not the misplaced copy, nor the output
+ * message, nor the config, byte for byte. */
+
+/* Room for any struct of the header 1 to 7 bytes past an 8-byte boundary. */
+static union {
+    SunSafePointConfig config;
+    NavAttMsgPayload nav;
+    IMUSensorBodyMsgPayload imu;
+    AttGuidMsgPayload out;
+} misplaced_room[2];
+#define MISPLACED_BYTES sizeof misplaced_room
+
+static int same_bytes(const void *a, const void *b, size_t n) {
+    const unsigned char *x = a, *y = b;
+    size_t i;
+    for (i = 0; i < n; i++) {
+        if (x[i] != y[i]) return 0;
+    }
+    return 1;
+}
+
+/* Copies n bytes of `value` to `offset` bytes past the room's 8-byte aligned start, the rest
+ * of the room 0x5A, and returns where it went; `snapshot` receives the whole room. */
+static unsigned char *misplace(const void *value, size_t n, size_t offset, unsigned char snapshot[MISPLACED_BYTES]) {
+    unsigned char *room = (unsigned char *)(void *)misplaced_room;
+    memset(room, 0x5A, MISPLACED_BYTES);
+    memcpy(room + offset, value, n);
+    memcpy(snapshot, room, MISPLACED_BYTES);
+    return room + offset;
+}
+
+static int room_unchanged(const unsigned char snapshot[MISPLACED_BYTES]) {
+    return same_bytes(misplaced_room, snapshot, MISPLACED_BYTES);
+}
+
+static void policy_result(const char *function, const char *what, int ok) {
+    out_str("policy check ");
+    out_str(function);
+    out_str(", ");
+    out_str(what);
+    out_str(ok ? ": PASSED\n" : ": FAILED\n");
+    if (!ok) failures++;
+}
+
+/* A reset config (memo check 1's) and messages that an update accepts, and the output
+ * message filled with 0xA5 bytes, which a refused update must leave so. */
+struct policy_inputs {
+    SunSafePointConfig config;
+    UpdateInputs in;
+    AttGuidMsgPayload out;
+};
+
+static int policy_inputs_prepare(struct policy_inputs *p) {
+    static const double s[3] = {1.0, 0.0, 0.0}, omega_BN_B[3] = {0.01, 0.50, -0.20};
+    memset(&p->config, 0, sizeof p->config);
+    p->config.sHatBdyCmd[2] = 1.0;
+    p->config.minUnitMag = 0.1;
+    p->config.omega_RN_B[2] = 0.1;
+    update_inputs_fill(&p->in, s, omega_BN_B);
+    memset(&p->out, 0xA5, sizeof p->out);
+    return SunSafePoint_reset(&p->config, 0) == SUNSAFEPOINT_STATUS_OK;
+}
+
+enum { MISPLACED_CONFIG, MISPLACED_SUN, MISPLACED_RATE };
+
+/* Whether one update through the entry point `through_nav` chooses, with argument `which`
+ * misplaced by `offset` bytes and every other one as prepared, returned
+ * SUNSAFEPOINT_STATUS_MISALIGNED_POINTER and changed nothing; and whether the same call,
+ * all aligned, is accepted (status OK). */
+static int misaligned_update_refused(int through_nav, int which, size_t offset) {
+    struct policy_inputs p, before, aligned;
+    unsigned char snapshot[MISPLACED_BYTES];
+    SunSafePointConfig *config = &p.config;
+    const NavAttMsgPayload *sun = &p.in.sun, *nav = &p.in.nav;
+    const IMUSensorBodyMsgPayload *imu = &p.in.imu;
+    int32_t status;
+    if (!policy_inputs_prepare(&p)) return 0;
+    aligned = p;
+    if (update_call(&aligned.config, through_nav, &aligned.in.sun, &aligned.in.nav, &aligned.in.imu, &aligned.out) !=
+        SUNSAFEPOINT_STATUS_OK)
+        return 0;
+    if (which == MISPLACED_CONFIG) {
+        config = (SunSafePointConfig *)(void *)misplace(&p.config, sizeof p.config, offset, snapshot);
+    } else if (which == MISPLACED_SUN) {
+        sun = (const NavAttMsgPayload *)(const void *)misplace(&p.in.sun, sizeof p.in.sun, offset, snapshot);
+    } else if (through_nav) {
+        nav = (const NavAttMsgPayload *)(const void *)misplace(&p.in.nav, sizeof p.in.nav, offset, snapshot);
+    } else {
+        imu = (const IMUSensorBodyMsgPayload *)(const void *)misplace(&p.in.imu, sizeof p.in.imu, offset, snapshot);
+    }
+    memcpy(&before, &p, sizeof p); /* the padding too */
+    status = update_call(config, through_nav, sun, nav, imu, &p.out);
+    return status == SUNSAFEPOINT_STATUS_MISALIGNED_POINTER && room_unchanged(snapshot) &&
+           same_bytes(&p, &before, sizeof p);
+}
+
+/* Whether a reset of a misplaced copy of `config` returned
+ * SUNSAFEPOINT_STATUS_MISALIGNED_POINTER and wrote nothing, for each offset 1 to 7, where
+ * the same reset of the aligned config returns `aligned_status`. */
+static int misaligned_reset_refused(const SunSafePointConfig *config, int32_t aligned_status) {
+    SunSafePointConfig aligned = *config;
+    unsigned char snapshot[MISPLACED_BYTES];
+    size_t offset;
+    int ok = SunSafePoint_reset(&aligned, 0) == aligned_status;
+    for (offset = 1; offset < 8; offset++) {
+        SunSafePointConfig *misplaced = (SunSafePointConfig *)(void *)misplace(config, sizeof *config, offset, snapshot);
+        ok &= SunSafePoint_reset(misplaced, 0) == SUNSAFEPOINT_STATUS_MISALIGNED_POINTER && room_unchanged(snapshot);
+    }
+    return ok;
+}
+
+#define STATUS_NAMED(constant) {constant, #constant}
+
+static void policy_checks(void) {
+    static const char *const argument[3] = {"config", "sun message", "rate message"};
+    /* Each status constant with its name as the header spells it. */
+    static const struct {
+        int32_t status;
+        const char *name;
+    } named[] = {
+        STATUS_NAMED(SUNSAFEPOINT_STATUS_OK),
+        STATUS_NAMED(SUNSAFEPOINT_STATUS_NULL_POINTER),
+        STATUS_NAMED(SUNSAFEPOINT_STATUS_NOT_RESET),
+        STATUS_NAMED(SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS),
+        STATUS_NAMED(SUNSAFEPOINT_STATUS_INVALID_PARAMETER),
+        STATUS_NAMED(SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR),
+        STATUS_NAMED(SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE),
+        STATUS_NAMED(SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT),
+        STATUS_NAMED(SUNSAFEPOINT_STATUS_MISALIGNED_POINTER),
+    };
+    /* No status: the neighbours of the range 0-8, values whose low byte or low half is a
+     * status (a name looked up by a truncated value would be wrong), the extremes. */
+    static const int32_t unknown[] = {-1, 9, 10, 255, 256, 0x108, 0x10002, -0x7ffffff8, INT32_MAX, INT32_MIN};
+    SunSafePointConfig config;
+    size_t i, offset;
+    int which, through_nav, ok;
+
+    for (which = MISPLACED_CONFIG; which <= MISPLACED_RATE; which++) {
+        for (through_nav = 0; through_nav < 2; through_nav++) {
+            ok = 1;
+            for (offset = 1; offset < 8; offset++) ok &= misaligned_update_refused(through_nav, which, offset);
+            policy_result(through_nav ? "SunSafePoint_updateNav" : "SunSafePoint_update", argument[which], ok);
+        }
+    }
+
+    /* A reset that would succeed (and write the normalised axis, eHat180_B, resetState) and
+     * one that would fail (and clear resetState). */
+    memset(&config, 0, sizeof config);
+    config.sHatBdyCmd[2] = 2.0;
+    policy_result("SunSafePoint_reset", "config", misaligned_reset_refused(&config, SUNSAFEPOINT_STATUS_OK));
+    config.sHatBdyCmd[2] = 1.0;
+    config.minUnitMag = -1.0;
+    config.resetState = SUNSAFEPOINT_RESET_DONE;
+    policy_result("SunSafePoint_reset", "config of a failing reset",
+                  misaligned_reset_refused(&config, SUNSAFEPOINT_STATUS_INVALID_PARAMETER));
+
+    ok = 1;
+    for (i = 0; i < sizeof named / sizeof named[0]; i++) {
+        const char *name = SunSafePoint_statusName(named[i].status);
+        ok &= name != NULL && same_string(name, named[i].name);
+    }
+    policy_result("SunSafePoint_statusName", "each status", ok);
+    ok = 1;
+    for (i = 0; i < sizeof unknown / sizeof unknown[0]; i++) {
+        const char *name = SunSafePoint_statusName(unknown[i]);
+        ok &= name != NULL && same_string(name, "SUNSAFEPOINT_STATUS_UNKNOWN");
+    }
+    policy_result("SunSafePoint_statusName", "values that are no status", ok);
 }
 
 /* ---- The PRNG and what it draws (each draw in a statement of its own) --------------- */
@@ -378,11 +565,6 @@ static const char *const BRANCH_NAMES[BRANCHES] = {"normal", "no-sun", "aligned"
 /* Status values 0 (SUNSAFEPOINT_STATUS_OK) to 8 (SUNSAFEPOINT_STATUS_MISALIGNED_POINTER). */
 #define STATUSES 9
 static uint32_t reset_counts[STATUSES], update_counts[STATUSES], branch_counts[BRANCHES], edited_ok, edited_refused;
-/* An output message one byte off its alignment: the update must refuse it untouched. */
-static union {
-    double alignment;
-    unsigned char bytes[sizeof(AttGuidMsgPayload) + 1];
-} misaligned_out;
 static int tracing;
 
 static void trace_value(const char *name, double x) {
@@ -592,6 +774,7 @@ static uint64_t run_case(long index) {
     for (u = 0; u < updates; u++) {
         SunSafePointConfig before = config;
         AttGuidMsgPayload out_before;
+        unsigned char misplaced_snapshot[MISPLACED_BYTES];
         /* bad_arg 1-4: that argument NULL; 5: the output message misaligned. */
         uint32_t nav = below(2), bad_arg = below(100) < 4 ? 1 + below(5) : 0;
         AttGuidMsgPayload *out_arg = bad_arg == 4 ? NULL : &out;
@@ -627,18 +810,14 @@ static uint64_t run_case(long index) {
             trace_vec("vehSunPntBdy", sun.vehSunPntBdy);
             trace_vec(nav ? "omega_BN_B" : "AngVelBody", omega);
         }
-        if (bad_arg == 5) {
-            memset(misaligned_out.bytes, 0xA5, sizeof misaligned_out.bytes);
-            out_arg = (AttGuidMsgPayload *)(void *)(misaligned_out.bytes + 1);
-        }
+        if (bad_arg == 5) /* a copy of the output message one byte off its alignment */
+            out_arg = (AttGuidMsgPayload *)(void *)misplace(&out, sizeof out, 1, misplaced_snapshot);
         status = update_call(bad_arg == 1 ? NULL : &config, (int)nav, bad_arg == 2 ? NULL : &sun,
                              bad_arg == 3 ? NULL : &rate_nav, bad_arg == 3 ? NULL : &rate_imu, out_arg);
         trace_status("update", status);
         if (status >= 0 && status < STATUSES) update_counts[status]++;
         if (bad_arg == 5) {
-            for (i = 0; i < (int)sizeof misaligned_out.bytes; i++) {
-                if (misaligned_out.bytes[i] != 0xA5) fail("an update wrote through a misaligned output");
-            }
+            if (!room_unchanged(misplaced_snapshot)) fail("an update wrote through a misaligned output");
             if (status != SUNSAFEPOINT_STATUS_MISALIGNED_POINTER) fail("a misaligned output was not refused");
         }
         if (status == SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR) {
@@ -684,6 +863,7 @@ int cross_test_main(long verbose_case) {
     int i;
 
     memo_checks();
+    policy_checks();
 
     for (index = 0; index < CASES; index++) {
         uint64_t h;
