@@ -245,11 +245,12 @@ static void memo_checks(void) {
  *
  * The policy (docs/input-policy.md, include/sunsafepoint.h): every struct of the header is
  * 8-byte aligned; a pointer that is not gets SUNSAFEPOINT_STATUS_MISALIGNED_POINTER and
- * nothing is read or written. Each pointer is misaligned alone, by each of 1 to 7 bytes (4
- * is where a 32-bit target's 4-byte alignment would put a struct), holding a copy of a
- * message or config that the same call accepts when aligned, so that the alignment alone
- * makes the difference; and nothing may change: not the misplaced copy, nor the output
- * message, nor the config, byte for byte. */
+ * nothing is read or written. Each pointer is misaligned alone, by each of 1 to 7 bytes (4:
+ * where a struct of doubles lands in memory aligned for 32-bit words only), holding a copy
+ * of what the same call, aligned, acts on (an update accepts it; a reset accepts it, or
+ * refuses it and so clears resetState), so that the alignment alone makes the difference;
+ * and nothing may change: not the misplaced copy, nor the output message, nor the config,
+ * byte for byte. */
 
 /* Room for any struct of the header 1 to 7 bytes past an 8-byte boundary. */
 static union {
@@ -258,7 +259,7 @@ static union {
     IMUSensorBodyMsgPayload imu;
     AttGuidMsgPayload out;
 } misplaced_room[2];
-#define MISPLACED_BYTES sizeof misplaced_room
+#define MISPLACED_BYTES (sizeof misplaced_room)
 
 static int same_bytes(const void *a, const void *b, size_t n) {
     const unsigned char *x = a, *y = b;
@@ -292,8 +293,9 @@ static void policy_result(const char *function, const char *what, int ok) {
     if (!ok) failures++;
 }
 
-/* A reset config (memo check 1's) and messages that an update accepts, and the output
- * message filled with 0xA5 bytes, which a refused update must leave so. */
+/* A reset config and messages that an update accepts (memo check 1's axis, heading and body
+ * rate), and the output message filled with 0xA5 bytes, which a refused update must leave
+ * so. */
 struct policy_inputs {
     SunSafePointConfig config;
     UpdateInputs in;
