@@ -1,17 +1,23 @@
 # cross.bit_identity: runs the target's cross_check under the emulator and compares its
-# output with the host's line for line: every case's hash, the memo checks and the summary.
+# output with the host's line for line: every case's hash, the memo and policy checks and the
+# summary.
 #   cmake -DEMULATOR=<command, |-separated> -DPROGRAM=<cross_check> -DREFERENCE=<host output>
 #         -DOUTPUT=<target output> -P bit_identity.cmake
 string(REPLACE "|" ";" _emulator "${EMULATOR}")
 execute_process(COMMAND ${_emulator} "${PROGRAM}" OUTPUT_FILE "${OUTPUT}" RESULT_VARIABLE _status)
 file(STRINGS "${REFERENCE}" _host)
 file(STRINGS "${OUTPUT}" _target)
-set(_cases ${_host})
-list(FILTER _cases INCLUDE REGEX "^[0-9]")
-list(LENGTH _cases _cases)
-set(_memo ${_target})
-list(FILTER _memo INCLUDE REGEX "^memo check .*: PASSED$")
-list(LENGTH _memo _memo)
+# count_lines(VAR REGEX LIST): how many lines of the list variable LIST match REGEX.
+function(count_lines var regex lines)
+  set(_matching ${${lines}})
+  list(FILTER _matching INCLUDE REGEX "${regex}")
+  list(LENGTH _matching _count)
+  set(${var} ${_count} PARENT_SCOPE)
+endfunction()
+count_lines(_cases "^[0-9]" _host)
+count_lines(_memo "^memo check .*: PASSED$" _target)
+count_lines(_policy "^policy check .*: PASSED$" _target)
+count_lines(_policy_all "^policy check " _host)
 list(LENGTH _host _host_lines)
 list(LENGTH _target _target_lines)
 if(_cases EQUAL 0)
@@ -28,4 +34,4 @@ endforeach()
 if(NOT _status EQUAL 0 OR NOT _host_lines EQUAL _target_lines)
   message(FATAL_ERROR "exit status ${_status}, ${_target_lines} lines against the host's ${_host_lines}")
 endif()
-message("memo checks ${_memo}/14 passed, ${_cases} cases bit-identical to x86-64")
+message("memo checks ${_memo}/14 passed, policy checks ${_policy}/${_policy_all} passed, ${_cases} cases bit-identical to x86-64")
