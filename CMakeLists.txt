@@ -102,7 +102,8 @@ if(SUNSAFEPOINT_INSTALL)
   foreach(_field ARCH FLOAT ENDIAN POINTER)
     set(SUNSAFEPOINT_PACKAGE_${_field} "${_sunsafepoint_c_${_field}}")
   endforeach()
-  list(JOIN _sunsafepoint_c_RUSTFLAGS " " SUNSAFEPOINT_PACKAGE_RUSTFLAGS)
+  # The flags cargo was given (derived or SUNSAFEPOINT_RUSTFLAGS), which the code depends on.
+  list(JOIN _sunsafepoint_rustflags " " SUNSAFEPOINT_PACKAGE_RUSTFLAGS)
   get_filename_component(SUNSAFEPOINT_SHARED_NAME "${SUNSAFEPOINT_SHARED_LIB}" NAME)
   get_filename_component(SUNSAFEPOINT_IMPLIB_NAME "${SUNSAFEPOINT_IMPLIB}" NAME)
   configure_package_config_file("${CMAKE_CURRENT_SOURCE_DIR}/cmake/sunsafepointConfig.cmake.in"
@@ -140,7 +141,8 @@ if(PROJECT_IS_TOP_LEVEL)
   # What runs on the build machine only (the FMUs, the installed package's consumers) is
   # left out of a cross build.
   if(NOT CMAKE_CROSSCOMPILING)
-    # sunsafepoint.fmu (FMI 2.0 Co-Simulation); part of `all` only where FMPy's headers are found.
+    # sunsafepoint.fmu (FMI 2.0) and sunsafepoint-fmi3.fmu (FMI 3.0), Co-Simulation; part of
+    # `all` only where FMPy's headers are found.
     add_subdirectory(fmu)
   endif()
   include(CTest)

@@ -1,4 +1,4 @@
-// Chooses how the core takes square roots and exact products (src/guidance.rs, `sqrt` and
+// Chooses how the core takes square roots and exact products (src/numerics.rs, `sqrt` and
 // `two_product`): with the processor's instructions where the target has them and the
 // compiler lets `core` reach them (`core::f64::math`, unstable: a nightly compiler, or
 // RUSTC_BOOTSTRAP=1 as `-Zbuild-std` needs anyway), else the `libm` crate's sqrt and

@@ -105,6 +105,9 @@ def main() -> int:
         outcomes = {k: v for k, v in branches.get(source, {}).items() if k not in apart}
         missing = [k for k, v in shown.items() if not v] + [k for k, v in outcomes.items() if not all(v)]
         excepted_outcomes = sum(v.count(False) for k, v in branches.get(source, {}).items() if k in apart)
+        if source.endswith(".c") and os.path.basename(source) not in figures:
+            print(f"{source}: no row in {report}: the tests measured nothing of it")
+            failed = True
         total, missed, lines, missed_lines = figures.get(os.path.basename(source), (0, 0, 0, 0))
         if missed != excepted_outcomes and not missing:
             print(f"{source}: {missed} branch outcomes missed in {report}, {excepted_outcomes} excepted")

@@ -31,6 +31,9 @@ import re
 import sys
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from structural_coverage import test_module_lines  # noqa: E402
+
 KEYWORDS_BEFORE_OPERAND = {"if", "while", "return", "match", "in", "let", "else", "move", "break", "mut", "as"}
 BOUNDARY_KEYWORDS = {"if", "while", "return", "let", "match", "in", "else", "for", "loop", "break"}
 BOUNDARY_PUNCT = {";", ",", "=>", "=", "+=", "-=", "*=", "/=", "|=", "&=", "^=", "->", "{", "}"}
@@ -50,17 +53,11 @@ TOKEN = re.compile(
 )
 
 
-def strip_test_modules(text: str) -> str:
-    """The text with each unit-test module blanked, line numbers kept."""
-    lines = text.split("\n")
-    for i in range(len(lines) - 1):
-        if lines[i].strip() == "#[cfg(test)]" and re.fullmatch(r"(pub(\(crate\))? )?mod tests \{", lines[i + 1]):
-            for j in range(i, len(lines)):
-                closing = lines[j] == "}"
-                lines[j] = ""
-                if closing:
-                    break
-    return "\n".join(lines)
+def strip_test_modules(path: Path) -> str:
+    """The source with its unit-test module blanked (as the coverage report leaves it out),
+    line numbers kept."""
+    excluded = test_module_lines(path)
+    return "\n".join("" if n in excluded else line for n, line in enumerate(path.read_text().split("\n"), 1))
 
 
 def tokenize(text: str):
@@ -96,7 +93,7 @@ def ends_operand(token) -> bool:
 class Source:
     def __init__(self, path: Path, bool_functions: set):
         self.path = path
-        self.tokens = tokenize(strip_test_modules(path.read_text()))
+        self.tokens = tokenize(strip_test_modules(path))
         self.pairs = matching(self.tokens)
         self.bool_functions = bool_functions
         self.closure_pipes = self.find_closure_pipes()

@@ -81,6 +81,18 @@ def disassembly(tools: str, elf: str, functions: dict):
     return instructions
 
 
+def is_padding(instructions: dict, address: int) -> bool:
+    """A `nop` after an unconditional branch or a return (other `nop`s between), which no
+    path reaches: the alignment padding between functions."""
+    if instructions[address][1] != "nop":
+        return False
+    before = [a for a in instructions if a < address and instructions[a][1] != "nop"]
+    if not before:
+        return False
+    mnemonic, operands = instructions[max(before)][1:]
+    return mnemonic in ("b", "b.n", "b.w", "bx") or (mnemonic.startswith(("pop", "ldm")) and "pc" in operands)
+
+
 def in_it_block(instructions: dict) -> set:
     """Addresses of the instructions an IT block makes conditional."""
     conditional = set()
@@ -191,11 +203,11 @@ def main() -> int:
           f"{sum(1 for a, (n, s) in builtins.items() if any(executed[x] for x in range(a, a + s, 2)))}"
           f"/{len(builtins)} functions")
     function_of = lambda a: next((n for s, (n, z) in own.items() if s <= a < s + z), "?")
-    padding = [a for a in missed_instructions if code[a][1] == "nop"]
+    padding = [a for a in missed_instructions if is_padding(code, a)]
     if padding:
         print(f"  never executed, alignment padding (nop, after an unconditional branch or return): {len(padding)}")
     for a in missed_instructions:
-        if code[a][1] != "nop":
+        if a not in padding:
             print(f"  never executed: {a:#x} {function_of(a)} {code[a][1]} {code[a][2]}  {line_of(a)}")
     for a in branches:
         if len(directions[a]) < 2:

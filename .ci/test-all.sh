@@ -183,7 +183,8 @@ for line in open(sys.argv[1]):
     "${cargo_test[@]}" --quiet -- --skip memo_checks_pass_when_called_from_c
     unset RUSTC_BOOTSTRAP RUSTFLAGS LLVM_PROFILE_FILE
     llvm-profdata-22 merge --sparse "$dir"/profraw/*.profraw -o "$dir/tests.profdata"
-    local report=(--instr-profile="$dir/tests.profdata" "${objects[0]}" "${objects[@]/#/-object=}" "${sources[@]}")
+    local others=("${objects[@]:1}")
+    local report=(--instr-profile="$dir/tests.profdata" "${objects[0]}" "${others[@]/#/-object=}" "${sources[@]}")
     llvm-cov-22 export --format=lcov "${report[@]}" > "$dir/lcov.info"
     llvm-cov-22 export --format=text "${report[@]}" > "$dir/coverage.json"
     python3 .ci/structural_coverage.py "$dir/lcov.info" "$dir/coverage.json" docs/verification.md "${sources[@]}"

@@ -13,7 +13,7 @@ use std::cell::RefCell;
 use std::collections::BTreeMap;
 use std::io::Write;
 // The core crate, as the including test names it (`sunsafepoint` in tests/policy_core.rs,
-// `sunsafepoint_core` in capi/tests/policy_c_abi.rs).
+// `sunsafepoint_core` in capi/ffi/tests/policy_c_abi.rs).
 use crate::core_crate::guidance::{Parameters, ResetError};
 
 /// Unit roundoff of `f64`.
