@@ -32,7 +32,7 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from structural_coverage import test_module_lines  # noqa: E402
+from structural_coverage import table_cells, test_module_lines  # noqa: E402
 
 KEYWORDS_BEFORE_OPERAND = {"if", "while", "return", "match", "in", "let", "else", "move", "break", "mut", "as"}
 BOUNDARY_KEYWORDS = {"if", "while", "return", "let", "match", "in", "else", "for", "loop", "break"}
@@ -330,19 +330,11 @@ class Source:
 
 def read_table(doc: Path):
     """The rows of the "Decisions shown by named tests" table: (file, text, [tests])."""
-    rows, inside = [], False
-    for line in doc.read_text().splitlines():
-        if line.startswith("#"):
-            inside = "Decisions shown by named tests" in line
-            continue
-        if inside and line.startswith("|") and not re.match(r"^\|\s*-", line):
-            cells = [c.strip() for c in line.strip().strip("|").split("|")]
-            if len(cells) < 3 or cells[0] == "source":
-                continue
-            code = re.findall(r"`([^`]*)`", cells[1])
-            tests = re.findall(r"`([^`]*::[^`]*)`", cells[2])
-            file = cells[0].strip("`")
-            rows.append((file, " ".join(code[0].split()) if code else "", tests))
+    rows = []
+    for cells in table_cells(doc, "Decisions shown by named tests"):
+        code = re.findall(r"`([^`]*)`", cells[1])
+        tests = re.findall(r"`([^`]*::[^`]*)`", cells[2])
+        rows.append((cells[0].strip("`"), " ".join(code[0].split()) if code else "", tests))
     return rows
 
 

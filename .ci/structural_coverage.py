@@ -94,17 +94,23 @@ def is_condition(lines: list, region) -> bool:
     return after.lstrip().startswith(("&&", "||")) or before.rstrip().endswith(("&&", "||"))
 
 
-def read_exceptions(doc: Path) -> list:
+def table_cells(doc: Path, heading: str) -> list:
+    """The cells of each body row (three cells or more) of the table under the heading that
+    contains `heading`; the header row (first cell `source`) and the rule left out."""
     rows, inside = [], False
     for line in doc.read_text().splitlines():
         if line.startswith("#"):
-            inside = "Justified exceptions" in line
+            inside = heading in line
             continue
         if inside and line.startswith("|") and not re.match(r"^\|\s*-", line):
             cells = [c.strip() for c in line.strip().strip("|").split("|")]
             if len(cells) >= 3 and cells[0] != "source":
-                rows.append((cells[0].strip("`"), cells[1].strip("`"), cells[2]))
+                rows.append(cells)
     return rows
+
+
+def read_exceptions(doc: Path) -> list:
+    return [(c[0].strip("`"), c[1].strip("`"), c[2]) for c in table_cells(doc, "Justified exceptions")]
 
 
 def percent(covered: int, total: int) -> str:
