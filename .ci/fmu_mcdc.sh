@@ -13,8 +13,8 @@
 # build/fmu-mcdc/report.txt) and lists every condition's independence pair and every branch's
 # counts (`show --show-mcdc --show-branches=count`, build/fmu-mcdc/mcdc.txt). The run fails
 # unless every MC/DC condition and every branch outcome is covered or a justified exception
-# of docs/verification.md (.ci/fmu_mcdc.py), and when a .c under fmu/ is compiled into no
-# FMU. Installs clang-22, its profile runtime (libclang-rt-22-dev) and llvm-22 if missing.
+# of docs/verification.md (.ci/fmu_mcdc.py), when a .c under fmu/ is compiled into no
+# FMU, and when a test fails on the instrumented FMUs (coverage counts from passing tests). Installs clang-22, its profile runtime (libclang-rt-22-dev) and llvm-22 if missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=$PWD/build/fmu-mcdc
@@ -49,11 +49,13 @@ mapfile -t binaries < <(find "$build/fmu" -path '*/binaries/*' -name '*.so' | so
 rm -rf "$profiles"
 mkdir -p "$profiles"
 export LLVM_PROFILE_FILE="$profiles/%m-%p.profraw"
-# The tests' own verdicts do not matter here (an instrumented binary differs from the shipped
-# one, which the c and python stages test), only what they execute; a failure is reported.
+# Coverage counts only from tests that pass: a test that fails on the instrumented FMUs
+# fails the gate.
+tests_failed=0
 if ! SUNSAFEPOINT_FMU_BUILD_DIR="$build" python -m pytest -q -p no:cacheprovider tests/python/test_fmu.py \
     > "$build/pytest.log" 2>&1; then
-    echo "note: tests/python/test_fmu.py failed on the instrumented FMUs ($build/pytest.log):"
+    tests_failed=1
+    echo "FAIL: tests/python/test_fmu.py failed on the instrumented FMUs ($build/pytest.log):"
     grep -E "^(FAILED|ERROR)" "$build/pytest.log" | head -5 | sed 's/^/    /'
 fi
 gcc -std=c99 -O2 -Wall -Wextra -Wpedantic -Werror -isystem "$headers" c_tests/windows/fmu_master.c -ldl \
@@ -63,8 +65,10 @@ for standard in 2 3; do
     if [ "$standard" = 2 ]; then fmu=$build/fmu/sunsafepoint_fmu; else fmu=$build/fmu/sunsafepoint_fmu3; fi
     binary=$(find "$fmu/binaries" -name '*.so' | head -1)
     token=$(sed -n 's/.*\(guid\|instantiationToken\)="\([^"]*\)".*/\2/p' "$fmu/modelDescription.xml" | head -1)
-    "$build/fmu_master" "$standard" "$binary" "$token" > "$build/fmu_master$standard.txt" 2>&1 ||
-        echo "note: fmu_master $standard failed on the instrumented FMU ($build/fmu_master$standard.txt)"
+    if ! "$build/fmu_master" "$standard" "$binary" "$token" > "$build/fmu_master$standard.txt" 2>&1; then
+        tests_failed=1
+        echo "FAIL: fmu_master $standard failed on the instrumented FMU ($build/fmu_master$standard.txt)"
+    fi
 done
 unset LLVM_PROFILE_FILE
 
@@ -86,4 +90,5 @@ for source in "${sources[@]}"; do
     fi
 done
 python3 .ci/fmu_mcdc.py "$build/mcdc.txt" "$build/report.txt" docs/verification.md "${sources[@]}" || failed=1
+[ "$tests_failed" -eq 0 ] || failed=1
 exit $failed
