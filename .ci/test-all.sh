@@ -7,10 +7,13 @@
 #   rust      cargo test: the core, the C ABI from Rust, the header drift check, the main job;
 #             the Rust crate as packaged: its files, its own tests unpacked, its rust-version
 #   c         the CMake build (libraries, FMUs) and CTest, then the C tests under ASan + UBSan
-#   cross     five other processors under QEMU (tests/cross/run.sh): per processor, CMake with
-#             its toolchain file (cmake/toolchains/) and test board, then CTest on the target
-#             (memo and policy checks, 50,000 cases bit-identical to x86-64), and the
-#             bare-metal example on the Cortex-M4F
+#   cross     the Rust target derived for 56 toolchain files of the Debian cross compilers
+#             (tests/rust_target/run.sh), then eleven other processors under QEMU
+#             (tests/cross/run.sh): per processor, CMake with its toolchain file and test
+#             board, the library's objects checked against the C compiler's, then CTest on the
+#             target (memo and policy checks, 50,000 cases bit-identical to x86-64); the
+#             boards under toolchains' own link settings, one install prefix for several
+#             processors, one object whichever way core is obtained, the bare-metal example
 #   windows   Windows x86-64 under Wine (tests/windows/run.sh)
 #   fuzz      a short libFuzzer run of reset and update
 #   python    the Basilisk extension built and installed, then pytest: Basilisk 2.12.1 and
@@ -114,7 +117,8 @@ stage_c() {
     # `all` holds the FMUs here: their FMI headers come from the fmpy in .venv; naming them
     # makes a build without the headers fail.
     cmake --build build/test -j2 --target all sunsafepoint_fmu sunsafepoint_fmu3
-    ctest --test-dir build/test --output-on-failure
+    # The derivation test needs the cross compilers: the cross stage runs it.
+    ctest --test-dir build/test --output-on-failure -LE cross_compilers
     step "c: the C tests under AddressSanitizer and UndefinedBehaviorSanitizer"
     cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=Debug -DSUNSAFEPOINT_SANITIZE=ON \
         -DSUNSAFEPOINT_CARGO_TARGET_DIR="$CARGO_TARGET_DIR" > /dev/null
@@ -123,7 +127,7 @@ stage_c() {
 }
 
 stage_cross() {
-    step "cross: five processors under QEMU: cmake -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/<processor>.cmake, ctest (tests/cross/run.sh)"
+    step "cross: the derivation test, then eleven processors under QEMU: cmake -DCMAKE_TOOLCHAIN_FILE=<processor>.cmake, ctest (tests/cross/run.sh)"
     bash tests/cross/run.sh
 }
 

@@ -15,6 +15,111 @@
 # and _sunsafepoint_shared_files.
 include("${CMAKE_CURRENT_LIST_DIR}/SunsafepointRustTarget.cmake")
 
+# sunsafepoint_math_variant(OUT RUSTC TRIPLE FLAGS MODE): the code variant build.rs chooses
+# for TRIPLE (empty: the host) with the codegen flags FLAGS (a list) and
+# SUNSAFEPOINT_HARDWARE_MATH MODE, as build.rs writes it (`sqrt=…,product=…,finite=…`), with
+# OUT_SQRT, OUT_PRODUCT and OUT_FINITE in words and OUT_UNSTABLE (whether it needs
+# core::f64::math). The same rules as build.rs's Target::variant, which checks that it
+# agrees.
+function(sunsafepoint_math_variant out rustc triple flags mode)
+  sunsafepoint_rust_features(features "${rustc}" "${triple}" ${flags})
+  set(arch "${features_ARCH}")
+  set(abi "${features_ABI}")
+  foreach(feature vfp2 vfp4 fp-armv8 mclass soft-float d sse2 neon fma)
+    string(MAKE_C_IDENTIFIER "${feature}" name)
+    set(has_${name} FALSE)
+    if(feature IN_LIST features)
+      set(has_${name} TRUE)
+    endif()
+  endforeach()
+  set(arm_fpu FALSE)
+  if(has_vfp2 AND NOT has_soft_float)
+    set(arm_fpu TRUE)
+  endif()
+  set(spe FALSE)
+  if(abi STREQUAL "spe")
+    set(spe TRUE)
+  endif()
+  set(double FALSE)
+  set(sqrt FALSE)
+  set(fma FALSE)
+  if(arch STREQUAL "arm")
+    set(double ${arm_fpu})
+    set(sqrt ${arm_fpu})
+    if(arm_fpu AND (has_vfp4 OR has_fp_armv8 OR has_mclass))
+      set(fma TRUE)
+    endif()
+  elseif(arch MATCHES "^riscv(32|64)$")
+    set(double ${has_d})
+    set(sqrt ${has_d})
+    set(fma ${has_d})
+  elseif(arch MATCHES "^powerpc(64)?$")
+    if(NOT spe)
+      set(double TRUE)
+      set(fma TRUE)
+    endif()
+  elseif(arch MATCHES "^sparc(64)?$")
+    set(double TRUE)
+    set(sqrt TRUE)
+  elseif(arch MATCHES "^x86(_64)?$")
+    set(double ${has_sse2})
+    set(fma ${has_fma})
+  elseif(arch STREQUAL "aarch64")
+    set(double ${has_neon})
+  endif()
+  if(mode STREQUAL "off")
+    set(sqrt FALSE)
+    set(fma FALSE)
+  endif()
+  if(sqrt)
+    set(sqrt_name instruction)
+    set(sqrt_words "the processor's instruction")
+  elseif(fma AND NOT arch MATCHES "^(x86|x86_64|aarch64)$")
+    set(sqrt_name newton)
+    set(sqrt_words "Newton's iteration on the fused multiply-add")
+  else()
+    set(sqrt_name libm)
+    set(sqrt_words "the libm crate's")
+  endif()
+  set(product_name dekker)
+  set(product_words "Dekker's")
+  if(fma)
+    set(product_name fma)
+    set(product_words "the processor's fused multiply-add")
+  endif()
+  set(finite_name class)
+  set(finite_words "by class (doubles in software)")
+  if(double)
+    set(finite_name product)
+    set(finite_words "by product (doubles in hardware)")
+  endif()
+  set(unstable FALSE)
+  if(sqrt OR fma)
+    set(unstable TRUE)
+  endif()
+  set(${out} "sqrt=${sqrt_name},product=${product_name},finite=${finite_name}" PARENT_SCOPE)
+  set(${out}_SQRT "${sqrt_words}" PARENT_SCOPE)
+  set(${out}_PRODUCT "${product_words}" PARENT_SCOPE)
+  set(${out}_FINITE "${finite_words}" PARENT_SCOPE)
+  set(${out}_UNSTABLE ${unstable} PARENT_SCOPE)
+endfunction()
+
+# sunsafepoint_core_float_math(OUT RUSTC): whether RUSTC, with RUSTC_BOOTSTRAP=1, accepts the
+# unstable core::f64::math the hardware variants use (compiled for the host).
+function(sunsafepoint_core_float_math out rustc)
+  set(dir "${CMAKE_CURRENT_BINARY_DIR}/sunsafepoint_probe")
+  file(WRITE "${dir}/core_float_math.rs" "#![no_std]\n#![feature(core_float_math)]\n"
+    "pub fn f(x: f64) -> f64 { core::f64::math::mul_add(core::f64::math::sqrt(x), x, x) }\n")
+  execute_process(COMMAND "${CMAKE_COMMAND}" -E env RUSTC_BOOTSTRAP=1 "${rustc}" --edition=2021 --crate-type=lib
+                          --emit=metadata --out-dir "${dir}" "${dir}/core_float_math.rs"
+    RESULT_VARIABLE status OUTPUT_QUIET ERROR_QUIET)
+  if(status EQUAL 0)
+    set(${out} TRUE PARENT_SCOPE)
+  else()
+    set(${out} FALSE PARENT_SCOPE)
+  endif()
+endfunction()
+
 sunsafepoint_setting(SUNSAFEPOINT_CARGO FILEPATH "The cargo that builds the sunsafepoint library (its rustc is the one beside it)")
 find_program(SUNSAFEPOINT_CARGO cargo REQUIRED)
 get_filename_component(_sunsafepoint_cargo_dir "${SUNSAFEPOINT_CARGO}" DIRECTORY)
@@ -41,15 +146,31 @@ set(_sunsafepoint_build_std FALSE)
 if(CMAKE_CROSSCOMPILING OR SUNSAFEPOINT_RUST_TARGET)
   sunsafepoint_compiler_macros(_sunsafepoint_macros _sunsafepoint_compiler_command)
   sunsafepoint_c_abi(_sunsafepoint_c "${_sunsafepoint_macros}")
+  # The C compiler's own object, whose build attributes tell what the macros cannot (a D16
+  # FPU) and which the library's objects are compared with after the build.
+  sunsafepoint_compiler_probe(SUNSAFEPOINT_PROBE_OBJECT)
+  if(SUNSAFEPOINT_PROBE_OBJECT)
+    if(NOT CMAKE_READELF)
+      find_program(CMAKE_READELF NAMES readelf llvm-readelf)
+    endif()
+    if(NOT CMAKE_READELF)
+      message(FATAL_ERROR "sunsafepoint: no readelf (CMAKE_READELF) to compare the library's objects with the C compiler's")
+    endif()
+    sunsafepoint_object_attributes(_sunsafepoint_probe "${CMAKE_READELF}" "${SUNSAFEPOINT_PROBE_OBJECT}")
+  endif()
   if(SUNSAFEPOINT_RUST_TARGET)
     set(SUNSAFEPOINT_TRIPLE "${SUNSAFEPOINT_RUST_TARGET}")
     set(_sunsafepoint_triple_why "given (SUNSAFEPOINT_RUST_TARGET)")
   else()
     sunsafepoint_rust_triple(SUNSAFEPOINT_TRIPLE "${_sunsafepoint_c_ARCH}" "${_sunsafepoint_c_FLOAT}" "${CMAKE_SYSTEM_NAME}")
     if(NOT SUNSAFEPOINT_TRIPLE)
+      set(_sunsafepoint_why_not "")
+      if(_sunsafepoint_c_WHY_NOT)
+        set(_sunsafepoint_why_not ": ${_sunsafepoint_c_WHY_NOT}")
+      endif()
       message(FATAL_ERROR "sunsafepoint: cannot tell the Rust target for this C compiler "
         "(${_sunsafepoint_compiler_command}: ${_sunsafepoint_c_WHY}; CMAKE_SYSTEM_NAME "
-        "${CMAKE_SYSTEM_NAME}). Name it with -DSUNSAFEPOINT_RUST_TARGET=<triple> or the "
+        "${CMAKE_SYSTEM_NAME})${_sunsafepoint_why_not}. Name it with -DSUNSAFEPOINT_RUST_TARGET=<triple> or the "
         "environment variable SUNSAFEPOINT_RUST_TARGET (and SUNSAFEPOINT_RUSTFLAGS for "
         "codegen flags such as -C target-cpu=...).")
     endif()
@@ -64,9 +185,17 @@ if(CMAKE_CROSSCOMPILING OR SUNSAFEPOINT_RUST_TARGET)
   else()
     set(_sunsafepoint_rustflags ${_sunsafepoint_c_RUSTFLAGS})
     set(_sunsafepoint_rustflags_why "derived with the target")
+    if(_sunsafepoint_probe_ELF)
+      sunsafepoint_rust_features(_sunsafepoint_features "${SUNSAFEPOINT_RUSTC}" "${SUNSAFEPOINT_TRIPLE}" ${_sunsafepoint_rustflags})
+      sunsafepoint_attribute_rustflags(_sunsafepoint_attribute_flags _sunsafepoint_probe "${_sunsafepoint_features}")
+      if(_sunsafepoint_attribute_flags)
+        list(APPEND _sunsafepoint_rustflags ${_sunsafepoint_attribute_flags})
+        set(_sunsafepoint_rustflags_why "derived with the target and from the C compiler's object (Tag_FP_arch '${_sunsafepoint_probe_Tag_FP_arch}')")
+      endif()
+    endif()
   endif()
-  sunsafepoint_check_rust_target("${SUNSAFEPOINT_RUSTC}" "${SUNSAFEPOINT_TRIPLE}" _sunsafepoint_c
-    "${_sunsafepoint_compiler_command}")
+  sunsafepoint_check_rust_target("${SUNSAFEPOINT_RUSTC}" "${SUNSAFEPOINT_TRIPLE}" "${_sunsafepoint_rustflags}"
+    _sunsafepoint_c _sunsafepoint_probe "${_sunsafepoint_compiler_command}")
   message(STATUS "sunsafepoint: C compiler: ${_sunsafepoint_compiler_command}")
   message(STATUS "sunsafepoint: Rust target ${SUNSAFEPOINT_TRIPLE}, ${_sunsafepoint_triple_why}")
   list(JOIN _sunsafepoint_rustflags " " _sunsafepoint_rustflags_text)
@@ -74,7 +203,16 @@ if(CMAKE_CROSSCOMPILING OR SUNSAFEPOINT_RUST_TARGET)
     set(_sunsafepoint_rustflags_text "(none)")
   endif()
   message(STATUS "sunsafepoint: Rust flags ${_sunsafepoint_rustflags_text}, ${_sunsafepoint_rustflags_why}")
-  sunsafepoint_core_source(_sunsafepoint_build_std _sunsafepoint_core_why "${SUNSAFEPOINT_RUSTC}" "${SUNSAFEPOINT_TRIPLE}")
+  # Where `core` comes from: installed with the toolchain where it is, else built from the
+  # standard library's source; `source` builds it from source always. The library's code is
+  # the same either way (tests/cross/run.sh compares it).
+  sunsafepoint_setting(SUNSAFEPOINT_CORE STRING "Where the target's core comes from: auto (installed, else built from source) or source" auto)
+  set_property(CACHE SUNSAFEPOINT_CORE PROPERTY STRINGS auto source)
+  if(NOT SUNSAFEPOINT_CORE MATCHES "^(auto|source)$")
+    message(FATAL_ERROR "SUNSAFEPOINT_CORE is '${SUNSAFEPOINT_CORE}'; want auto or source")
+  endif()
+  sunsafepoint_core_source(_sunsafepoint_build_std _sunsafepoint_core_why "${SUNSAFEPOINT_RUSTC}" "${SUNSAFEPOINT_TRIPLE}"
+    ${SUNSAFEPOINT_CORE})
   message(STATUS "sunsafepoint: core for ${SUNSAFEPOINT_TRIPLE}: ${_sunsafepoint_core_why}")
 
   # Cargo's per-target settings; RUSTFLAGS in the environment would override them.
@@ -97,32 +235,46 @@ else()
 endif()
 list(APPEND _sunsafepoint_cargo_env "RUSTC=${SUNSAFEPOINT_RUSTC}")
 
-# How the core takes square roots and exact products (build.rs): the processor's instructions
-# where the target has them and the compiler lets `core` reach them (auto), always (on: the
-# build then runs the compiler with RUSTC_BOOTSTRAP=1), or never (off). Every choice gives the
-# same bits; only instruction counts differ.
-sunsafepoint_setting(SUNSAFEPOINT_HARDWARE_MATH STRING "Hardware square root and FMA in the library: auto, on or off" auto)
-set_property(CACHE SUNSAFEPOINT_HARDWARE_MATH PROPERTY STRINGS auto on off)
-if(NOT SUNSAFEPOINT_HARDWARE_MATH MATCHES "^(auto|on|off)$")
-  message(FATAL_ERROR "SUNSAFEPOINT_HARDWARE_MATH is '${SUNSAFEPOINT_HARDWARE_MATH}'; want auto, on or off")
+# The code variant of the core's float toolbox (build.rs): square root, exact product and
+# finiteness test follow from the target and SUNSAFEPOINT_HARDWARE_MATH alone: auto, the
+# processor's instructions where the target has them; off, never. Configure computes it as
+# build.rs does (sunsafepoint_math_variant), prints it, records it in the installed package,
+# and, in a cross build, hands it to build.rs, which fails if it chooses another. Every
+# variant gives the same bits; only instruction counts differ.
+sunsafepoint_setting(SUNSAFEPOINT_HARDWARE_MATH STRING "The processor's square root and FMA in the library: auto or off" auto)
+set_property(CACHE SUNSAFEPOINT_HARDWARE_MATH PROPERTY STRINGS auto off)
+if(NOT SUNSAFEPOINT_HARDWARE_MATH MATCHES "^(auto|off)$")
+  message(FATAL_ERROR "SUNSAFEPOINT_HARDWARE_MATH is '${SUNSAFEPOINT_HARDWARE_MATH}'; want auto or off")
 endif()
 # (auto is build.rs's default: not passed, so that a plain `cargo build` of the same target
 # directory does not rerun build.rs.)
-if(NOT SUNSAFEPOINT_HARDWARE_MATH STREQUAL "auto")
-  list(APPEND _sunsafepoint_cargo_env "SUNSAFEPOINT_HARDWARE_MATH=${SUNSAFEPOINT_HARDWARE_MATH}")
+if(SUNSAFEPOINT_HARDWARE_MATH STREQUAL "off")
+  list(APPEND _sunsafepoint_cargo_env "SUNSAFEPOINT_HARDWARE_MATH=off")
 endif()
-if(SUNSAFEPOINT_HARDWARE_MATH STREQUAL "on")
-  list(APPEND _sunsafepoint_cargo_env RUSTC_BOOTSTRAP=1)
-  set(_sunsafepoint_math_why "the processor's instructions wherever the target has them (RUSTC_BOOTSTRAP=1)")
-elseif(SUNSAFEPOINT_HARDWARE_MATH STREQUAL "off")
-  set(_sunsafepoint_math_why "the libm crate's square root and Dekker's product, never the instructions")
-elseif(_sunsafepoint_build_std OR "$ENV{RUSTC_BOOTSTRAP}" STREQUAL "1" OR _sunsafepoint_rustc_version MATCHES "nightly")
-  set(_sunsafepoint_math_why "the processor's instructions where the target has them (this compiler reaches core::f64::math)")
+if(_sunsafepoint_cargo_target_args)
+  sunsafepoint_math_variant(SUNSAFEPOINT_MATH_VARIANT "${SUNSAFEPOINT_RUSTC}" "${SUNSAFEPOINT_TRIPLE}"
+    "${_sunsafepoint_rustflags}" ${SUNSAFEPOINT_HARDWARE_MATH})
+  list(APPEND _sunsafepoint_cargo_env "SUNSAFEPOINT_MATH_VARIANT=${SUNSAFEPOINT_MATH_VARIANT}")
 else()
-  set(_sunsafepoint_math_why "the processor's instructions where the target has them, if the compiler reaches core::f64::math (a stable one without RUSTC_BOOTSTRAP does not)")
+  sunsafepoint_math_variant(SUNSAFEPOINT_MATH_VARIANT "${SUNSAFEPOINT_RUSTC}" "" "" ${SUNSAFEPOINT_HARDWARE_MATH})
 endif()
-message(STATUS "sunsafepoint: hardware square root/FMA: ${SUNSAFEPOINT_HARDWARE_MATH} (SUNSAFEPOINT_HARDWARE_MATH): "
-  "${_sunsafepoint_math_why}; `cargo build -vv` shows build.rs's choice")
+if(SUNSAFEPOINT_MATH_VARIANT_UNSTABLE)
+  # The instructions are reached through core::f64::math, unstable.
+  sunsafepoint_core_float_math(_sunsafepoint_core_float_math "${SUNSAFEPOINT_RUSTC}")
+  if(NOT _sunsafepoint_core_float_math)
+    message(FATAL_ERROR "sunsafepoint: the code variant for ${SUNSAFEPOINT_TRIPLE} (${SUNSAFEPOINT_MATH_VARIANT}) "
+      "reaches the processor's instructions through core::f64::math, which ${SUNSAFEPOINT_RUSTC} "
+      "(${_sunsafepoint_rustc_version}) does not have even with RUSTC_BOOTSTRAP=1: use a newer Rust, "
+      "or -DSUNSAFEPOINT_HARDWARE_MATH=off for the variant without the instructions.")
+  endif()
+  list(APPEND _sunsafepoint_cargo_env RUSTC_BOOTSTRAP=1)
+  set(_sunsafepoint_math_why "; needs core::f64::math (unstable): cargo runs with RUSTC_BOOTSTRAP=1")
+else()
+  set(_sunsafepoint_math_why "; stable Rust")
+endif()
+message(STATUS "sunsafepoint: code variant ${SUNSAFEPOINT_MATH_VARIANT} (SUNSAFEPOINT_HARDWARE_MATH "
+  "${SUNSAFEPOINT_HARDWARE_MATH}: square root ${SUNSAFEPOINT_MATH_VARIANT_SQRT}, exact product "
+  "${SUNSAFEPOINT_MATH_VARIANT_PRODUCT}, finiteness test ${SUNSAFEPOINT_MATH_VARIANT_FINITE})${_sunsafepoint_math_why}")
 
 # Cargo's target directory; the test command points every native build at one, so that the
 # release library is built once.

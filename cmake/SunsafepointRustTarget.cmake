@@ -1,11 +1,13 @@
 # The Rust side of a CMake build: which cargo and rustc, which Rust target the C compiler's
-# ABI calls for, and where that target's `core` comes from.
+# ABI and instruction set call for, and where that target's `core` comes from.
 #
 # A cross build's toolchain file says nothing about Rust; the C compiler, run with the
-# toolchain's own flags, says what processor and ABI the image is built for (its predefined
-# macros). From those this module derives the Rust target triple and codegen flags, and it
-# refuses a given triple whose float ABI, pointer width or endianness contradicts them: such
-# objects would link and then compute garbage.
+# toolchain's own flags, says what processor and ABI the image is built for: its predefined
+# macros, and the build attributes of an object it compiles (the macros cannot tell a D16
+# FPU from a D32 one). From those this module derives the Rust target triple and codegen
+# flags; it refuses a given triple whose processor, float ABI, pointer width, byte order or
+# instruction set contradicts them (such objects would link and then compute garbage, or
+# trap), and after the build it compares the library's objects with the C compiler's.
 #
 # Every setting can come from the cache or from the environment variable of the same name
 # (mission builds such as cFS forward no cache variables into a CPU's build):
@@ -14,8 +16,12 @@
 #   SUNSAFEPOINT_RUST_TARGET  the Rust target triple (default: derived when cross compiling)
 #   SUNSAFEPOINT_RUSTFLAGS    the codegen flags for that target (default: derived with it)
 #
-# This file is also installed with the CMake package: its find_package compares the
-# consumer's compiler with the ABI the library was built for (sunsafepoint_c_abi).
+# This file is also installed with the CMake package: its find_package describes the
+# consumer's compiler the same way (sunsafepoint_c_identity) to pick the matching install.
+
+# The policies its functions are written for (if(IN_LIST), ...), whatever the including
+# project or script sets: a function keeps those in force where it is defined.
+cmake_policy(VERSION 3.21)
 
 # sunsafepoint_setting(NAME TYPE DOC [DEFAULT]): NAME from the cache, else from the
 # environment, else DEFAULT (when given); cached, so that `cmake -L` shows it.
@@ -30,10 +36,9 @@ function(sunsafepoint_setting name type doc)
   endif()
 endfunction()
 
-# sunsafepoint_compiler_macros(OUT COMMAND_OUT): the predefined macros of the project's C
-# compiler (else its C++ compiler) under the toolchain's flags, as `-dM -E` prints them, and
-# the command line run.
-function(sunsafepoint_compiler_macros out command_out)
+# _sunsafepoint_compiler(OUT_COMMAND OUT_LANG): the project's C compiler (else its C++
+# compiler) as a command list with the toolchain's flags.
+function(_sunsafepoint_compiler out_command out_lang)
   if(CMAKE_C_COMPILER)
     set(lang C)
   elseif(CMAKE_CXX_COMPILER)
@@ -43,25 +48,62 @@ function(sunsafepoint_compiler_macros out command_out)
   endif()
   set(command "${CMAKE_${lang}_COMPILER}")
   if(CMAKE_${lang}_COMPILER_ARG1)
-    separate_arguments(_arg1 NATIVE_COMMAND "${CMAKE_${lang}_COMPILER_ARG1}")
-    list(APPEND command ${_arg1})
+    separate_arguments(arg1 NATIVE_COMMAND "${CMAKE_${lang}_COMPILER_ARG1}")
+    list(APPEND command ${arg1})
   endif()
   if(CMAKE_${lang}_COMPILER_TARGET AND CMAKE_${lang}_COMPILER_ID MATCHES "Clang")
     list(APPEND command "--target=${CMAKE_${lang}_COMPILER_TARGET}")
   endif()
-  separate_arguments(_flags NATIVE_COMMAND "${CMAKE_${lang}_FLAGS}")
-  list(APPEND command ${_flags} -x c -dM -E -)
+  separate_arguments(flags NATIVE_COMMAND "${CMAKE_${lang}_FLAGS}")
+  list(APPEND command ${flags})
+  set(${out_command} "${command}" PARENT_SCOPE)
+  set(${out_lang} "${lang}" PARENT_SCOPE)
+endfunction()
+
+# sunsafepoint_compiler_macros(OUT COMMAND_OUT): the predefined macros of the project's C
+# compiler under the toolchain's flags, as `-dM -E` prints them, and the command line run.
+function(sunsafepoint_compiler_macros out command_out)
+  _sunsafepoint_compiler(command lang)
+  list(APPEND command -x c -dM -E -)
   set(empty "${CMAKE_CURRENT_BINARY_DIR}/sunsafepoint_empty.c")
   file(WRITE "${empty}" "")
   execute_process(COMMAND ${command} INPUT_FILE "${empty}"
     OUTPUT_VARIABLE macros ERROR_VARIABLE error RESULT_VARIABLE status)
+  list(JOIN command " " shown)
   if(NOT status EQUAL 0)
-    list(JOIN command " " shown)
     message(FATAL_ERROR "sunsafepoint: `${shown}` failed (${status}):\n${error}")
   endif()
-  list(JOIN command " " shown)
   set(${out} "${macros}" PARENT_SCOPE)
   set(${command_out} "${shown}" PARENT_SCOPE)
+endfunction()
+
+# sunsafepoint_compiler_probe(OUT): an object the C compiler makes with the toolchain's flags
+# from a function of doubles (so that it records the floating-point attributes), or empty
+# where the compiler is not GCC-like. Its build attributes are what the library's objects
+# are compared with.
+function(sunsafepoint_compiler_probe out)
+  set(${out} "" PARENT_SCOPE)
+  _sunsafepoint_compiler(command lang)
+  if(NOT CMAKE_${lang}_COMPILER_ID MATCHES "GNU|Clang")
+    return()
+  endif()
+  set(dir "${CMAKE_CURRENT_BINARY_DIR}/sunsafepoint_probe")
+  file(MAKE_DIRECTORY "${dir}")
+  # Without floating point where the flags forbid it (AArch64 -mgeneral-regs-only).
+  foreach(source "double sunsafepoint_probe(double x, double y) { return x * y + x; }"
+                 "long sunsafepoint_probe(long x, long y) { return x * y + x; }")
+    file(WRITE "${dir}/probe.c" "${source}\n")
+    execute_process(COMMAND ${command} -x c -c "${dir}/probe.c" -o "${dir}/probe.o"
+      ERROR_VARIABLE error RESULT_VARIABLE status)
+    if(status EQUAL 0)
+      break()
+    endif()
+  endforeach()
+  if(NOT status EQUAL 0)
+    list(JOIN command " " shown)
+    message(FATAL_ERROR "sunsafepoint: `${shown} -c probe.c` failed (${status}):\n${error}")
+  endif()
+  set(${out} "${dir}/probe.o" PARENT_SCOPE)
 endfunction()
 
 # _sunsafepoint_macro(OUT MACROS NAME): the value of NAME, or empty when it is not defined.
@@ -73,27 +115,112 @@ function(_sunsafepoint_macro out macros name)
   endif()
 endfunction()
 
-# sunsafepoint_c_abi(PREFIX MACROS): what the compiler's macros say about the processor, in
-#   PREFIX_ARCH       the Rust target's architecture part (thumbv7em, powerpc, riscv64gc, ...),
-#                     empty when the processor is not one this module knows
-#   PREFIX_FAMILY     the Rust `target_arch` (arm, powerpc, riscv64, sparc, x86_64, aarch64)
-#   PREFIX_FLOAT      the float ABI of calls: hard, soft, single (RISC-V F only)
+# The Rust targets of RISC-V by register width, base ISA, float ABI and operating system,
+# each with the standard extensions it assumes beyond the base (`gc`: m, a, f, d, c).
+set(_sunsafepoint_riscv_targets
+  "32|i|soft|none|riscv32imac-unknown-none-elf|m,a,c" "32|i|soft|none|riscv32ima-unknown-none-elf|m,a"
+  "32|i|soft|none|riscv32imc-unknown-none-elf|m,c" "32|i|soft|none|riscv32im-unknown-none-elf|m"
+  "32|i|soft|none|riscv32i-unknown-none-elf|" "32|e|soft|none|riscv32emc-unknown-none-elf|m,c"
+  "32|e|soft|none|riscv32em-unknown-none-elf|m" "32|e|soft|none|riscv32e-unknown-none-elf|"
+  "32|i|single|none|riscv32imafc-unknown-none-elf|m,a,f,c" "32|i|hard|linux|riscv32gc-unknown-linux-gnu|m,a,f,d,c"
+  "64|i|soft|none|riscv64imac-unknown-none-elf|m,a,c" "64|i|soft|none|riscv64im-unknown-none-elf|m"
+  "64|i|hard|none|riscv64gc-unknown-none-elf|m,a,f,d,c" "64|i|hard|linux|riscv64gc-unknown-linux-gnu|m,a,f,d,c")
+# What leaves an extension out of rustc's code: the extension and those it implies (`-c`
+# alone leaves Zca's compressed instructions in).
+set(_sunsafepoint_riscv_without_m "-m,-zmmul")
+set(_sunsafepoint_riscv_without_a "-a,-zaamo,-zalrsc")
+set(_sunsafepoint_riscv_without_c "-c,-zca,-zcf,-zcd")
+
+# _sunsafepoint_riscv(PREFIX XLEN BASE FLOAT SYSTEM EXTENSIONS): the RISC-V target for the C
+# compiler's extensions (a list of letters) whose float ABI matches and that assumes the
+# fewest extensions the compiler's flags do not allow, with the flags that leave those out;
+# one that would need F or D where the compiler has none is never taken. Sets PREFIX_TRIPLE
+# (empty when there is none) and PREFIX_RUSTFLAGS.
+function(_sunsafepoint_riscv prefix xlen base float system extensions)
+  set(os none)
+  if(system STREQUAL "Linux")
+    set(os linux)
+  endif()
+  set(best "")
+  set(best_extra 99)
+  set(best_size -1)
+  foreach(entry IN LISTS _sunsafepoint_riscv_targets)
+    string(REPLACE "|" ";" entry "${entry}")
+    list(GET entry 0 t_xlen)
+    list(GET entry 1 t_base)
+    list(GET entry 2 t_float)
+    list(GET entry 3 t_os)
+    list(GET entry 4 t_triple)
+    list(GET entry 5 t_extensions)
+    if(NOT (t_xlen STREQUAL xlen AND t_base STREQUAL base AND t_float STREQUAL float AND t_os STREQUAL os))
+      continue()
+    endif()
+    string(REPLACE "," ";" t_extensions "${t_extensions}")
+    set(extra ${t_extensions})
+    list(REMOVE_ITEM extra ${extensions})
+    if("f" IN_LIST extra OR "d" IN_LIST extra)
+      continue()
+    endif()
+    list(LENGTH extra n_extra)
+    list(LENGTH t_extensions size)
+    if(n_extra LESS best_extra OR (n_extra EQUAL best_extra AND size GREATER best_size))
+      set(best "${t_triple}")
+      set(best_extra ${n_extra})
+      set(best_size ${size})
+      set(best_without ${extra})
+    endif()
+  endforeach()
+  set(features "")
+  if(best)
+    foreach(letter IN LISTS best_without)
+      list(APPEND features "${_sunsafepoint_riscv_without_${letter}}")
+    endforeach()
+  endif()
+  set(rustflags "")
+  if(features)
+    list(JOIN features "," features)
+    set(rustflags -C "target-feature=${features}")
+  endif()
+  set(${prefix}_TRIPLE "${best}" PARENT_SCOPE)
+  set(${prefix}_RUSTFLAGS "${rustflags}" PARENT_SCOPE)
+endfunction()
+
+# sunsafepoint_c_abi(PREFIX MACROS [SYSTEM]): what the compiler's macros say about the
+# processor, in
+#   PREFIX_ARCH       the Rust target's architecture part (thumbv7em, powerpc, i686, ...) or,
+#                     for RISC-V, the whole triple; empty when no Rust target fits
+#   PREFIX_FAMILY     the Rust `target_arch` (arm, powerpc, riscv32, sparc, x86, ...), empty
+#                     for a processor this module does not know
+#   PREFIX_FLOAT      the float ABI of calls: hard, soft, single (RISC-V F only), spe
 #   PREFIX_ENDIAN     little or big
 #   PREFIX_POINTER    pointer width in bits
+#   PREFIX_EXTENSIONS the instruction-set extensions the Rust code may use (RISC-V letters,
+#                     x86 sse2)
 #   PREFIX_RUSTFLAGS  codegen flags the processor needs beyond the triple's defaults
 #   PREFIX_WHY        the macros that decided, for the configure log
+#   PREFIX_WHY_NOT    why no Rust target fits, when none does
+# SYSTEM (CMAKE_SYSTEM_NAME by default) picks among RISC-V's Linux and bare-metal targets.
 function(sunsafepoint_c_abi prefix macros)
+  set(system "${CMAKE_SYSTEM_NAME}")
+  if(ARGC GREATER 2)
+    set(system "${ARGV2}")
+  endif()
   set(arch "")
   set(family "")
   set(float hard)
+  set(extensions "")
   set(rustflags "")
   set(why "")
+  set(why_not "")
   foreach(name __arm__ __ARM_ARCH_PROFILE __ARM_ARCH_7EM__ __ARM_ARCH_7M__ __ARM_ARCH_6M__
-               __ARM_ARCH_8M_MAIN__ __ARM_ARCH_8M_BASE__ __ARM_ARCH __ARM_PCS_VFP __SOFTFP__ __ARM_FP
-               __aarch64__ _ARCH_PPC __powerpc64__ _SOFT_FLOAT __NO_FPRS__ __SPE__ __riscv __riscv_xlen
+               __ARM_ARCH_8M_MAIN__ __ARM_ARCH_8M_BASE__ __ARM_ARCH_8_1M_MAIN__ __ARM_ARCH_5TE__ __ARM_ARCH_4T__
+               __ARM_ARCH __ARM_PCS_VFP __SOFTFP__ __ARM_FP
+               __aarch64__ _ARCH_PPC __powerpc64__ _CALL_ELF _SOFT_FLOAT __NO_FPRS__ __SPE__ __riscv __riscv_xlen
                __riscv_flen __riscv_float_abi_double __riscv_float_abi_single __riscv_float_abi_soft
-               __riscv_atomic __riscv_compressed __riscv_mul __sparc__ __sparc_v8__ __sparc_v9__ __arch64__
-               __leon__ __x86_64__ __BYTE_ORDER__ __SIZEOF_POINTER__)
+               __riscv_atomic __riscv_compressed __riscv_mul __riscv_e __riscv_32e __riscv_64e
+               __riscv_m __riscv_a __riscv_f __riscv_d __riscv_c __sparc__ __sparc_v8__ __sparc_v9__
+               __arch64__ __leon__ __x86_64__ __i386__ __i686__ __SSE2__ __mips__ _MIPS_SIM __mips_isa_rev
+               __mips_hard_float __s390x__ __BYTE_ORDER__ __SIZEOF_POINTER__)
     _sunsafepoint_macro(m${name} "${macros}" ${name})
   endforeach()
 
@@ -109,16 +236,44 @@ function(sunsafepoint_c_abi prefix macros)
       elseif(m__ARM_ARCH_6M__)
         set(arch thumbv6m)
         set(why "__ARM_ARCH_6M__ (Armv6-M)")
-      elseif(m__ARM_ARCH_8M_MAIN__)
+      elseif(m__ARM_ARCH_8M_MAIN__ OR m__ARM_ARCH_8_1M_MAIN__)
         set(arch thumbv8m.main)
         set(why "__ARM_ARCH_8M_MAIN__ (Armv8-M Mainline)")
       elseif(m__ARM_ARCH_8M_BASE__)
         set(arch thumbv8m.base)
         set(why "__ARM_ARCH_8M_BASE__ (Armv8-M Baseline)")
+      else()
+        set(why "__ARM_ARCH_PROFILE 'M', __ARM_ARCH ${m__ARM_ARCH}")
+        set(why_not "an M-profile architecture without a Rust target")
       endif()
-    elseif(m__ARM_ARCH_PROFILE STREQUAL "65" AND m__ARM_ARCH STREQUAL "7") # 'A'
-      set(arch armv7)
-      set(why "__ARM_ARCH_PROFILE 'A', __ARM_ARCH 7 (Armv7-A)")
+    elseif(m__ARM_ARCH_PROFILE STREQUAL "82") # 'R'
+      set(why "__ARM_ARCH_PROFILE 'R', __ARM_ARCH ${m__ARM_ARCH}")
+      if(m__ARM_ARCH STREQUAL "7")
+        set(arch armv7r)
+        string(APPEND why " (Armv7-R)")
+      elseif(m__ARM_ARCH STREQUAL "8" AND m__ARM_PCS_VFP)
+        set(arch armv8r)
+        string(APPEND why " (Armv8-R)")
+      elseif(m__ARM_ARCH STREQUAL "8")
+        set(why_not "Armv8-R has a hard-float Rust target only (armv8r-none-eabihf)")
+      endif()
+    elseif(m__ARM_ARCH_PROFILE STREQUAL "65") # 'A'; AArch32 Armv8-A runs Armv7-A code
+      set(why "__ARM_ARCH_PROFILE 'A', __ARM_ARCH ${m__ARM_ARCH}")
+      if(m__ARM_ARCH GREATER_EQUAL 7)
+        set(arch armv7)
+        string(APPEND why " (Armv7-A code)")
+      endif()
+    elseif(m__ARM_ARCH STREQUAL "6")
+      set(arch armv6)
+      set(why "__ARM_ARCH 6 (Armv6)")
+    elseif(m__ARM_ARCH_5TE__)
+      set(arch armv5te)
+      set(why "__ARM_ARCH_5TE__ (Armv5TE)")
+    elseif(m__ARM_ARCH_4T__)
+      set(arch armv4t)
+      set(why "__ARM_ARCH_4T__ (Armv4T)")
+    else()
+      set(why "__arm__, __ARM_ARCH ${m__ARM_ARCH}")
     endif()
     if(m__ARM_PCS_VFP)
       string(APPEND why ", __ARM_PCS_VFP (hard-float calls)")
@@ -147,49 +302,84 @@ function(sunsafepoint_c_abi prefix macros)
     set(family aarch64)
     set(arch aarch64)
     set(why "__aarch64__")
+    if(NOT m__ARM_FP)
+      set(float soft)
+      string(APPEND why ", no __ARM_FP (general registers only)")
+    endif()
   elseif(m_ARCH_PPC)
     if(m__powerpc64__)
       set(family powerpc64)
       set(why "_ARCH_PPC, __powerpc64__")
-      set(arch powerpc64)
       if(m__BYTE_ORDER__ STREQUAL "__ORDER_LITTLE_ENDIAN__")
         set(arch powerpc64le)
+      elseif(m_CALL_ELF STREQUAL "2")
+        string(APPEND why ", _CALL_ELF 2")
+        set(why_not "big-endian ELFv2 has no glibc Rust target")
+      else()
+        set(arch powerpc64)
       endif()
     else()
       set(family powerpc)
       set(why "_ARCH_PPC (32-bit PowerPC)")
-      if(m__SPE__ OR m__NO_FPRS__)
-        set(float spe)
-        string(APPEND why ", __NO_FPRS__ (no classic FPU)")
-      else()
-        set(arch powerpc)
-      endif()
+      set(arch powerpc)
     endif()
-    if(m_SOFT_FLOAT AND NOT float STREQUAL "spe")
+    # GCC defines __NO_FPRS__ for SPE and for -msoft-float alike: _SOFT_FLOAT tells them apart.
+    if(m__SPE__)
+      set(float spe)
+      set(arch "")
+      string(APPEND why ", __SPE__ (SPE, no classic FPU)")
+      set(why_not "give powerpc-unknown-linux-gnuspe for an SPE core")
+    elseif(m_SOFT_FLOAT)
       set(float soft)
       set(arch "")
-      string(APPEND why ", _SOFT_FLOAT")
+      string(APPEND why ", _SOFT_FLOAT (no FPU)")
+      set(why_not "no Rust target has PowerPC's soft-float ABI")
     endif()
   elseif(m__riscv)
     set(family riscv${m__riscv_xlen})
-    set(why "__riscv, __riscv_xlen ${m__riscv_xlen}")
+    set(base i)
+    if(m__riscv_e OR m__riscv_32e OR m__riscv_64e)
+      set(base e)
+    endif()
+    # The extension macros of GCC 9 and later, else the older feature macros.
+    foreach(letter m a f d c)
+      if(m__riscv_${letter})
+        list(APPEND extensions ${letter})
+      endif()
+    endforeach()
+    if(NOT extensions)
+      if(m__riscv_mul)
+        list(APPEND extensions m)
+      endif()
+      if(m__riscv_atomic)
+        list(APPEND extensions a)
+      endif()
+      if(m__riscv_flen)
+        list(APPEND extensions f)
+      endif()
+      if(m__riscv_flen STREQUAL "64")
+        list(APPEND extensions d)
+      endif()
+      if(m__riscv_compressed)
+        list(APPEND extensions c)
+      endif()
+    endif()
+    list(JOIN extensions "" letters)
+    set(why "__riscv, __riscv_xlen ${m__riscv_xlen} (rv${m__riscv_xlen}${base}${letters})")
     if(m__riscv_float_abi_double)
       string(APPEND why ", __riscv_float_abi_double")
-      if(m__riscv_xlen STREQUAL "64")
-        set(arch riscv64gc)
-      endif()
     elseif(m__riscv_float_abi_single)
       set(float single)
       string(APPEND why ", __riscv_float_abi_single")
-      if(m__riscv_xlen STREQUAL "32")
-        set(arch riscv32imafc)
-      endif()
     else()
       set(float soft)
       string(APPEND why ", __riscv_float_abi_soft")
-      if(m__riscv_mul AND m__riscv_atomic AND m__riscv_compressed)
-        set(arch riscv${m__riscv_xlen}imac)
-      endif()
+    endif()
+    _sunsafepoint_riscv(riscv "${m__riscv_xlen}" ${base} ${float} "${system}" "${extensions}")
+    set(arch "${riscv_TRIPLE}")
+    set(rustflags ${riscv_RUSTFLAGS})
+    if(NOT arch)
+      set(why_not "no Rust target for rv${m__riscv_xlen}${base}${letters} with this float ABI under ${system}")
     endif()
   elseif(m__sparc__)
     if(m__arch64__)
@@ -214,11 +404,69 @@ function(sunsafepoint_c_abi prefix macros)
       set(float soft)
       set(arch "")
       string(APPEND why ", _SOFT_FLOAT")
+      set(why_not "no Rust target has SPARC's soft-float ABI")
     endif()
   elseif(m__x86_64__)
     set(family x86_64)
     set(arch x86_64)
     set(why "__x86_64__")
+    if(m__SSE2__)
+      list(APPEND extensions sse2)
+    else()
+      set(float soft)
+      string(APPEND why ", no __SSE2__ (no SSE registers)")
+    endif()
+  elseif(m__mips__)
+    set(suffix "")
+    if(m__BYTE_ORDER__ STREQUAL "__ORDER_LITTLE_ENDIAN__")
+      set(suffix el)
+    endif()
+    set(why "__mips__, _MIPS_SIM ${m_MIPS_SIM}, __mips_isa_rev ${m__mips_isa_rev}")
+    if(m_MIPS_SIM STREQUAL "_ABI64")
+      set(family mips64)
+    else()
+      set(family mips)
+    endif()
+    # The Linux targets assume MIPS32r2/MIPS64r2 (or release 6 for the isa targets) and
+    # hard float.
+    if(NOT m__mips_hard_float)
+      set(float soft)
+      set(why_not "no Rust target has MIPS's soft-float ABI")
+    elseif(NOT m__mips_isa_rev OR m__mips_isa_rev LESS 2)
+      set(why_not "the MIPS Rust targets need release 2 or later of the architecture (-march=mips32r2)")
+    elseif(m_MIPS_SIM STREQUAL "_ABIO32")
+      set(arch mips${suffix})
+      if(m__mips_isa_rev STREQUAL "6")
+        set(arch mipsisa32r6${suffix})
+      endif()
+    elseif(m_MIPS_SIM STREQUAL "_ABI64")
+      set(arch mips64${suffix})
+      if(m__mips_isa_rev STREQUAL "6")
+        set(arch mipsisa64r6${suffix})
+      endif()
+    else()
+      set(why_not "no Rust target has the n32 ABI")
+    endif()
+  elseif(m__s390x__)
+    set(family s390x)
+    set(arch s390x)
+    set(why "__s390x__")
+  elseif(m__i386__)
+    set(family x86)
+    set(why "__i386__")
+    if(m__i686__)
+      string(APPEND why ", __i686__")
+    endif()
+    if(m__SSE2__)
+      set(arch i686)
+      list(APPEND extensions sse2)
+      string(APPEND why ", __SSE2__")
+    else()
+      # Rust's i686 targets do their doubles in SSE2; x87 (i586) would round products to
+      # extended precision first, and the core's exact products would not be exact.
+      string(APPEND why ", no __SSE2__")
+      set(why_not "the i686 Rust targets need SSE2, which these flags do not allow: add -msse2 -mfpmath=sse to the C flags (a Pentium 4 or later)")
+    endif()
   endif()
 
   if(m__BYTE_ORDER__ STREQUAL "__ORDER_BIG_ENDIAN__")
@@ -231,7 +479,10 @@ function(sunsafepoint_c_abi prefix macros)
   else()
     set(pointer "")
   endif()
-  foreach(field arch family float endian pointer rustflags why)
+  if(NOT family)
+    set(why "no macro of a processor this module knows")
+  endif()
+  foreach(field arch family float endian pointer extensions rustflags why why_not)
     string(TOUPPER "${field}" upper)
     set(${prefix}_${upper} "${${field}}" PARENT_SCOPE)
   endforeach()
@@ -241,49 +492,462 @@ endfunction()
 # and float ABI (sunsafepoint_c_abi) under CMAKE_SYSTEM_NAME SYSTEM, or empty. Systems other
 # than Linux and Windows (Generic, an RTOS) get the bare-metal target: the library is no_std
 # and needs nothing of an operating system, and those targets follow the processor's
-# standard calling convention.
+# standard calling convention. The R profile has bare-metal targets only, which serve on
+# Linux too.
 function(sunsafepoint_rust_triple out arch float system)
   set(triple "")
-  if(system STREQUAL "Linux")
+  set(eabi eabi)
+  if(float STREQUAL "hard")
+    set(eabi eabihf)
+  endif()
+  if(arch MATCHES "^riscv")
+    set(triple "${arch}")
+  elseif(arch MATCHES "^armv[78]r$")
+    set(triple ${arch}-none-${eabi})
+  elseif(system STREQUAL "Linux")
     if(arch STREQUAL "armv7")
-      set(triple armv7-unknown-linux-gnueabi)
-      if(float STREQUAL "hard")
-        set(triple armv7-unknown-linux-gnueabihf)
-      endif()
-    elseif(arch MATCHES "^(aarch64|powerpc|powerpc64|powerpc64le|riscv64gc|sparc64|x86_64)$")
+      set(triple armv7-unknown-linux-gnu${eabi})
+    elseif(arch STREQUAL "armv6")
+      set(triple arm-unknown-linux-gnu${eabi})
+    elseif(arch MATCHES "^armv[54]t?e?$" AND float STREQUAL "soft")
+      set(triple ${arch}-unknown-linux-gnueabi)
+    elseif(arch STREQUAL "aarch64" AND float STREQUAL "hard")
+      set(triple aarch64-unknown-linux-gnu)
+    elseif(arch MATCHES "^(powerpc|powerpc64|powerpc64le|sparc64|x86_64|i686|s390x|mips|mipsel|mipsisa32r6|mipsisa32r6el)$")
       set(triple ${arch}-unknown-linux-gnu)
+    elseif(arch MATCHES "^(mips64|mips64el|mipsisa64r6|mipsisa64r6el)$")
+      set(triple ${arch}-unknown-linux-gnuabi64)
     endif()
   elseif(system STREQUAL "Windows")
-    if(arch STREQUAL "x86_64" AND MINGW)
-      set(triple x86_64-pc-windows-gnu)
-    elseif(arch STREQUAL "x86_64" AND MSVC)
-      set(triple x86_64-pc-windows-msvc)
+    if(arch MATCHES "^(x86_64|i686)$" AND MINGW)
+      set(triple ${arch}-pc-windows-gnu)
+    elseif(arch MATCHES "^(x86_64|i686)$" AND MSVC)
+      set(triple ${arch}-pc-windows-msvc)
     endif()
   else()
     if(arch MATCHES "^thumb")
+      set(triple ${arch}-none-${eabi})
+    elseif(arch MATCHES "^armv(7|6)$")
+      set(triple ${arch}-none-${eabi})
+      string(REPLACE "armv7-" "armv7a-" triple "${triple}")
+    elseif(arch MATCHES "^armv[54]t?e?$" AND float STREQUAL "soft")
       set(triple ${arch}-none-eabi)
-      if(float STREQUAL "hard")
-        set(triple ${arch}-none-eabihf)
-      endif()
-    elseif(arch STREQUAL "armv7")
-      set(triple armv7a-none-eabi)
-      if(float STREQUAL "hard")
-        set(triple armv7a-none-eabihf)
-      endif()
-    elseif(arch MATCHES "^riscv")
-      set(triple ${arch}-unknown-none-elf)
     elseif(arch STREQUAL "sparc")
       set(triple sparc-unknown-none-elf)
-    elseif(arch MATCHES "^(aarch64|x86_64)$")
-      set(triple ${arch}-unknown-none)
+    elseif(arch STREQUAL "aarch64")
+      set(triple aarch64-unknown-none)
+      if(float STREQUAL "soft")
+        set(triple aarch64-unknown-none-softfloat)
+      endif()
+    elseif(arch STREQUAL "x86_64" AND float STREQUAL "soft")
+      set(triple x86_64-unknown-none)
     endif()
   endif()
   set(${out} "${triple}" PARENT_SCOPE)
 endfunction()
 
+# What the build attributes are called, for the messages, and the order of their values:
+# the library's value must not come after the C compiler's (it may use less, never more).
+set(_sunsafepoint_simd_order "NEONv1" "NEONv1 with Fused-MAC" "NEON for ARMv8" "NEON for ARMv8.1")
+# Arm architectures: chains in which each runs the code of those before it.
+set(_sunsafepoint_cpu_arch_chains
+  "v4,v4T,v5T,v5TE,v5TEJ,v6,v6KZ,v6T2,v6K,v7,v8,v8.1-A,v8.2-A,v8.3-A,v8.4-A,v8.5-A,v8.6-A,v8.7-A,v8.8-A,v8.9-A,v9"
+  "v4,v4T,v5T,v5TE,v5TEJ,v6,v6KZ,v6T2,v6K,v7,v8-R"
+  "v6-M,v6S-M,v7,v7E-M" "v6-M,v6S-M,v8-M.baseline,v8-M.mainline,v8.1-M.mainline")
+set(_sunsafepoint_attribute_tags Tag_CPU_arch Tag_CPU_arch_profile Tag_FP_arch Tag_ABI_HardFP_use
+    Tag_ABI_VFP_args Tag_Advanced_SIMD_arch Tag_MVE_arch Tag_RISCV_arch Tag_GNU_Power_ABI_FP)
+# Tag_FP_arch as value|version|double registers: the D16 FPUs lack D16-D31.
+set(_sunsafepoint_fp_archs "VFPv1|1|16" "VFPv2|2|16" "VFPv3-D16|3|16" "VFPv3|3|32" "VFPv4-D16|4|16"
+    "VFPv4|4|32" "FPv5/FP-D16 for ARMv8|8|16" "FP for ARMv8|8|32")
+
+# _sunsafepoint_fp_arch(OUT_VERSION OUT_REGISTERS VALUE): Tag_FP_arch VALUE as numbers (0 0
+# when absent: no FPU; empty for a value this module does not know).
+function(_sunsafepoint_fp_arch out_version out_registers value)
+  set(version "")
+  set(registers "")
+  if(value STREQUAL "")
+    set(version 0)
+    set(registers 0)
+  endif()
+  foreach(entry IN LISTS _sunsafepoint_fp_archs)
+    if(entry MATCHES "^([^|]*)\\|([0-9]+)\\|([0-9]+)$" AND CMAKE_MATCH_1 STREQUAL value)
+      set(version ${CMAKE_MATCH_2})
+      set(registers ${CMAKE_MATCH_3})
+    endif()
+  endforeach()
+  set(${out_version} "${version}" PARENT_SCOPE)
+  set(${out_registers} "${registers}" PARENT_SCOPE)
+endfunction()
+
+# _sunsafepoint_parse_attributes(PREFIX TEXT): the fields of one object from `readelf -h -A`:
+# PREFIX_MACHINE, _CLASS, _DATA, _FLAGS (decimal) and PREFIX_<tag> for each compared tag
+# (empty when absent).
+function(_sunsafepoint_parse_attributes prefix text)
+  foreach(field MACHINE CLASS DATA FLAGS ${_sunsafepoint_attribute_tags})
+    set(${prefix}_${field} "" PARENT_SCOPE)
+  endforeach()
+  if(text MATCHES "Machine: +([^\n]*)")
+    set(${prefix}_MACHINE "${CMAKE_MATCH_1}" PARENT_SCOPE)
+  endif()
+  if(text MATCHES "Class: +(ELF[0-9]+)")
+    set(${prefix}_CLASS "${CMAKE_MATCH_1}" PARENT_SCOPE)
+  endif()
+  if(text MATCHES "Data: +[^\n]*(little|big) endian")
+    set(${prefix}_DATA "${CMAKE_MATCH_1}" PARENT_SCOPE)
+  endif()
+  if(text MATCHES "Flags: +0x([0-9a-fA-F]+)")
+    math(EXPR flags "0x${CMAKE_MATCH_1}")
+    set(${prefix}_FLAGS "${flags}" PARENT_SCOPE)
+  endif()
+  foreach(tag IN LISTS _sunsafepoint_attribute_tags)
+    if(text MATCHES "\n *${tag}: ([^\n]*)")
+      string(STRIP "${CMAKE_MATCH_1}" value)
+      string(REPLACE "\"" "" value "${value}")
+      set(${prefix}_${tag} "${value}" PARENT_SCOPE)
+    endif()
+  endforeach()
+endfunction()
+
+# _sunsafepoint_readelf(OUT READELF FILE): `readelf -h -A FILE`, with the members of an
+# archive separated by ';' (each member's text holds no ';').
+function(_sunsafepoint_readelf out readelf file)
+  execute_process(COMMAND "${readelf}" -h -A "${file}" OUTPUT_VARIABLE text ERROR_VARIABLE error
+    RESULT_VARIABLE status)
+  if(NOT status EQUAL 0 AND NOT text)
+    message(FATAL_ERROR "sunsafepoint: `${readelf} -h -A ${file}` failed:\n${error}")
+  endif()
+  string(REPLACE ";" "," text "${text}")
+  string(REPLACE "\nFile: " ";File: " text "${text}")
+  set(${out} "${text}" PARENT_SCOPE)
+endfunction()
+
+# sunsafepoint_object_attributes(PREFIX READELF OBJECT): the compared fields of one object
+# (_sunsafepoint_parse_attributes), and PREFIX_ELF (whether it is an ELF object at all).
+function(sunsafepoint_object_attributes prefix readelf object)
+  file(READ "${object}" magic LIMIT 4 HEX)
+  set(${prefix}_ELF FALSE PARENT_SCOPE)
+  if(NOT magic STREQUAL "7f454c46" OR NOT readelf)
+    return()
+  endif()
+  _sunsafepoint_readelf(text "${readelf}" "${object}")
+  _sunsafepoint_parse_attributes(o "${text}")
+  set(${prefix}_ELF TRUE PARENT_SCOPE)
+  foreach(field MACHINE CLASS DATA FLAGS ${_sunsafepoint_attribute_tags})
+    set(${prefix}_${field} "${o_${field}}" PARENT_SCOPE)
+  endforeach()
+endfunction()
+
+# _sunsafepoint_riscv_extensions(OUT ARCH_STRING): the extensions of a Tag_RISCV_arch
+# ("rv32i2p1_m2p0_c2p0_zicsr2p0") without versions, with those they imply, so that the
+# strings of two assemblers compare: c implies zca (and zcf, zcd with f, d), a zaamo and
+# zalrsc, m zmmul, d f, and i (or g) zicsr and zifencei, which older ISA specs held in i.
+function(_sunsafepoint_riscv_extensions out arch)
+  string(TOLOWER "${arch}" arch)
+  set(result "")
+  string(REGEX REPLACE "^rv(32|64)" "" rest "${arch}")
+  string(REPLACE "_" ";" parts "${rest}")
+  foreach(part IN LISTS parts)
+    if(part MATCHES "^[zxs]")
+      # A named extension with its version: zicsr2p0.
+      string(REGEX REPLACE "[0-9]+(p[0-9]+)?$" "" part "${part}")
+      list(APPEND result "${part}")
+    else()
+      # Single letters, each with its version or none: i2p1, imac.
+      string(REGEX MATCHALL "[a-z]([0-9]+(p[0-9]+)?)?" letters "${part}")
+      foreach(letter IN LISTS letters)
+        string(SUBSTRING "${letter}" 0 1 letter)
+        if(letter STREQUAL "g")
+          list(APPEND result i m a f d zicsr zifencei)
+        else()
+          list(APPEND result ${letter})
+        endif()
+      endforeach()
+    endif()
+  endforeach()
+  set(implied "")
+  if("i" IN_LIST result OR "e" IN_LIST result)
+    list(APPEND implied zicsr zifencei)
+  endif()
+  if("m" IN_LIST result)
+    list(APPEND implied zmmul)
+  endif()
+  if("a" IN_LIST result)
+    list(APPEND implied zaamo zalrsc)
+  endif()
+  if("d" IN_LIST result)
+    list(APPEND implied f)
+  endif()
+  if("c" IN_LIST result)
+    list(APPEND implied zca)
+    if("f" IN_LIST result AND arch MATCHES "^rv32")
+      list(APPEND implied zcf)
+    endif()
+    if("d" IN_LIST result)
+      list(APPEND implied zcd)
+    endif()
+  endif()
+  list(APPEND result ${implied})
+  list(REMOVE_DUPLICATES result)
+  set(${out} "${result}" PARENT_SCOPE)
+endfunction()
+
+# _sunsafepoint_not_after(OUT ORDER_LIST LIB C): whether LIB comes no later than C in the
+# ordered list (an absent LIB always does; an unknown value only when equal).
+function(_sunsafepoint_not_after out order lib c)
+  set(ok FALSE)
+  if(lib STREQUAL "" OR lib STREQUAL c)
+    set(ok TRUE)
+  else()
+    list(FIND order "${lib}" i_lib)
+    list(FIND order "${c}" i_c)
+    if(i_lib GREATER_EQUAL 0 AND i_c GREATER_EQUAL i_lib)
+      set(ok TRUE)
+    endif()
+  endif()
+  set(${out} ${ok} PARENT_SCOPE)
+endfunction()
+
+# sunsafepoint_attribute_problems(OUT C LIB): how the object LIB (the fields of
+# sunsafepoint_object_attributes under prefix LIB) asks more of the processor than the C
+# compiler's object C allows, one entry per attribute; empty when it does not.
+function(sunsafepoint_attribute_problems out c lib)
+  set(problems "")
+  foreach(field MACHINE CLASS DATA)
+    if(NOT "${${lib}_${field}}" STREQUAL "${${c}_${field}}")
+      list(APPEND problems "ELF ${field} '${${lib}_${field}}' (the C compiler's: '${${c}_${field}}')")
+    endif()
+  endforeach()
+  if(problems)
+    set(${out} "${problems}" PARENT_SCOPE)
+    return()
+  endif()
+  # A tag the library's object lacks asks nothing; one the C object lacks allows nothing
+  # beyond the base architecture.
+  if(${c}_MACHINE STREQUAL "ARM")
+    set(ok FALSE)
+    if(${lib}_Tag_CPU_arch STREQUAL "" OR ${lib}_Tag_CPU_arch STREQUAL ${c}_Tag_CPU_arch)
+      set(ok TRUE)
+    else()
+      foreach(chain IN LISTS _sunsafepoint_cpu_arch_chains)
+        string(REPLACE "," ";" chain "${chain}")
+        _sunsafepoint_not_after(in_chain "${chain}" "${${lib}_Tag_CPU_arch}" "${${c}_Tag_CPU_arch}")
+        if(in_chain AND "${${lib}_Tag_CPU_arch}" IN_LIST chain)
+          set(ok TRUE)
+        endif()
+      endforeach()
+    endif()
+    if(NOT ok)
+      list(APPEND problems "Tag_CPU_arch '${${lib}_Tag_CPU_arch}' (the C compiler's: '${${c}_Tag_CPU_arch}')")
+    endif()
+    if(${lib}_Tag_CPU_arch_profile AND ${c}_Tag_CPU_arch_profile
+       AND NOT ${lib}_Tag_CPU_arch_profile STREQUAL ${c}_Tag_CPU_arch_profile
+       AND NOT ${lib}_Tag_CPU_arch_profile MATCHES " or ")
+      list(APPEND problems "Tag_CPU_arch_profile '${${lib}_Tag_CPU_arch_profile}' (the C compiler's: '${${c}_Tag_CPU_arch_profile}')")
+    endif()
+    # The FPU: version and double registers each no more than the C compiler's.
+    _sunsafepoint_fp_arch(lib_fp_version lib_fp_registers "${${lib}_Tag_FP_arch}")
+    _sunsafepoint_fp_arch(c_fp_version c_fp_registers "${${c}_Tag_FP_arch}")
+    if(lib_fp_version STREQUAL "" OR c_fp_version STREQUAL "")
+      set(fp_ok FALSE)
+      if("${${lib}_Tag_FP_arch}" STREQUAL "${${c}_Tag_FP_arch}" OR "${${lib}_Tag_FP_arch}" STREQUAL "")
+        set(fp_ok TRUE)
+      endif()
+    elseif(lib_fp_version GREATER c_fp_version OR lib_fp_registers GREATER c_fp_registers)
+      set(fp_ok FALSE)
+    else()
+      set(fp_ok TRUE)
+    endif()
+    if(NOT fp_ok)
+      list(APPEND problems "Tag_FP_arch '${${lib}_Tag_FP_arch}' (the C compiler's: '${${c}_Tag_FP_arch}')")
+    endif()
+    if(${c}_Tag_ABI_HardFP_use STREQUAL "SP only" AND NOT "${${lib}_Tag_FP_arch}" STREQUAL ""
+       AND NOT "${${lib}_Tag_ABI_HardFP_use}" STREQUAL "SP only")
+      list(APPEND problems "Tag_ABI_HardFP_use '${${lib}_Tag_ABI_HardFP_use}' (the C compiler's: 'SP only')")
+    endif()
+    _sunsafepoint_not_after(ok "${_sunsafepoint_simd_order}" "${${lib}_Tag_Advanced_SIMD_arch}" "${${c}_Tag_Advanced_SIMD_arch}")
+    if(NOT ok)
+      list(APPEND problems "Tag_Advanced_SIMD_arch '${${lib}_Tag_Advanced_SIMD_arch}' (the C compiler's: '${${c}_Tag_Advanced_SIMD_arch}')")
+    endif()
+    if(${lib}_Tag_MVE_arch AND NOT ${lib}_Tag_MVE_arch STREQUAL ${c}_Tag_MVE_arch)
+      list(APPEND problems "Tag_MVE_arch '${${lib}_Tag_MVE_arch}' (the C compiler's: '${${c}_Tag_MVE_arch}')")
+    endif()
+    # The calling convention of floating-point arguments; "compatible" passes none.
+    set(lib_args "${${lib}_Tag_ABI_VFP_args}")
+    set(c_args "${${c}_Tag_ABI_VFP_args}")
+    if(c_args STREQUAL "")
+      set(c_args "AAPCS (base variant)")
+    endif()
+    if(NOT lib_args STREQUAL "" AND NOT lib_args STREQUAL "compatible" AND NOT lib_args STREQUAL c_args)
+      list(APPEND problems "Tag_ABI_VFP_args '${lib_args}' (the C compiler's: '${c_args}')")
+    endif()
+  elseif(${c}_MACHINE STREQUAL "RISC-V")
+    # e_flags: bit 0 compressed instructions, bits 1-2 the float ABI, bit 3 RV32E.
+    math(EXPR lib_rvc "${${lib}_FLAGS} & 1")
+    math(EXPR c_rvc "${${c}_FLAGS} & 1")
+    math(EXPR lib_abi "${${lib}_FLAGS} & 14")
+    math(EXPR c_abi "${${c}_FLAGS} & 14")
+    if(lib_rvc AND NOT c_rvc)
+      list(APPEND problems "e_flags RVC (compressed instructions), which the C compiler's objects do not have")
+    endif()
+    if(NOT lib_abi EQUAL c_abi)
+      list(APPEND problems "e_flags float ABI / RVE ${lib_abi} (the C compiler's: ${c_abi})")
+    endif()
+    if(${lib}_Tag_RISCV_arch)
+      _sunsafepoint_riscv_extensions(lib_extensions "${${lib}_Tag_RISCV_arch}")
+      _sunsafepoint_riscv_extensions(c_extensions "${${c}_Tag_RISCV_arch}")
+      list(REMOVE_ITEM lib_extensions ${c_extensions})
+      if(lib_extensions)
+        list(JOIN lib_extensions ", " lib_extensions)
+        list(APPEND problems "Tag_RISCV_arch '${${lib}_Tag_RISCV_arch}' uses ${lib_extensions} (the C compiler's: '${${c}_Tag_RISCV_arch}')")
+      endif()
+    endif()
+  elseif(${c}_MACHINE MATCHES "^PowerPC")
+    string(REGEX MATCH "^[^,]*" lib_fp "${${lib}_Tag_GNU_Power_ABI_FP}")
+    string(REGEX MATCH "^[^,]*" c_fp "${${c}_Tag_GNU_Power_ABI_FP}")
+    if(lib_fp AND c_fp AND NOT lib_fp STREQUAL c_fp)
+      list(APPEND problems "Tag_GNU_Power_ABI_FP '${${lib}_Tag_GNU_Power_ABI_FP}' (the C compiler's: '${${c}_Tag_GNU_Power_ABI_FP}')")
+    endif()
+  endif()
+  set(${out} "${problems}" PARENT_SCOPE)
+endfunction()
+
+# sunsafepoint_check_library(READELF LIBRARY PROBE STAMP): a fatal error, naming each
+# attribute and object, when an object of the static library LIBRARY asks more of the
+# processor than the C compiler's object PROBE allows (sunsafepoint_attribute_problems); the
+# library is then removed, so that nothing links it. Members of identical attributes are
+# compared once. The verdict goes to the file STAMP, which a failure removes.
+function(sunsafepoint_check_library readelf library probe stamp)
+  file(REMOVE "${stamp}")
+  sunsafepoint_object_attributes(c "${readelf}" "${probe}")
+  if(NOT c_ELF)
+    file(WRITE "${stamp}" "not an ELF object: ${probe}\n")
+    return()
+  endif()
+  _sunsafepoint_readelf(members "${readelf}" "${library}")
+  set(seen "")
+  set(problems "")
+  set(checked 0)
+  foreach(member IN LISTS members)
+    if(NOT member MATCHES "ELF Header" OR NOT member MATCHES "^File: [^\n]*\\(([^\n]*)\\)\n")
+      continue()
+    endif()
+    set(name "${CMAKE_MATCH_1}")
+    _sunsafepoint_parse_attributes(m "${member}")
+    set(key "")
+    foreach(field MACHINE CLASS DATA FLAGS ${_sunsafepoint_attribute_tags})
+      string(APPEND key "${m_${field}}|")
+    endforeach()
+    string(MD5 key "${key}")
+    math(EXPR checked "${checked} + 1")
+    if(key IN_LIST seen)
+      continue()
+    endif()
+    list(APPEND seen ${key})
+    sunsafepoint_attribute_problems(member_problems c m)
+    foreach(problem IN LISTS member_problems)
+      list(APPEND problems "${name}: ${problem}")
+    endforeach()
+  endforeach()
+  if(checked EQUAL 0)
+    message(FATAL_ERROR "sunsafepoint: `${readelf} -h -A ${library}` showed no ELF object")
+  endif()
+  if(problems)
+    file(REMOVE "${library}")
+    list(LENGTH problems n)
+    list(SUBLIST problems 0 8 shown)
+    list(JOIN shown "\n  " shown)
+    message(FATAL_ERROR "sunsafepoint: the library's objects ask more of the processor than the C "
+      "compiler's (${probe}) allow, in ${n} attribute(s):\n  ${shown}\nSuch code would link and "
+      "then trap or compute garbage on the core; ${library} was removed. Correct "
+      "SUNSAFEPOINT_RUST_TARGET / SUNSAFEPOINT_RUSTFLAGS, or leave them empty to derive them.")
+  endif()
+  list(LENGTH seen kinds)
+  set(verdict "${checked} objects of ${library} checked against the C compiler's build attributes "
+    "(${kinds} kinds): none asks more of the processor")
+  string(CONCAT verdict ${verdict})
+  file(WRITE "${stamp}" "${verdict}\n")
+  message(STATUS "sunsafepoint: ${verdict}")
+endfunction()
+
+# sunsafepoint_attribute_rustflags(OUT C_PREFIX FEATURES): the codegen flags that keep the
+# Rust code within what the C compiler's object (fields under C_PREFIX) allows where macros
+# cannot tell it: -d32 for an FPU with 16 double registers, -neon without Advanced SIMD.
+# FEATURES: the target features rustc enables for the target (`--print cfg`).
+function(sunsafepoint_attribute_rustflags out c features)
+  set(removed "")
+  if(${c}_MACHINE STREQUAL "ARM")
+    _sunsafepoint_fp_arch(version registers "${${c}_Tag_FP_arch}")
+    if("d32" IN_LIST features AND NOT registers STREQUAL "" AND registers LESS 32)
+      list(APPEND removed -d32)
+    endif()
+    if("neon" IN_LIST features AND "${${c}_Tag_Advanced_SIMD_arch}" STREQUAL "")
+      list(APPEND removed -neon)
+    endif()
+  endif()
+  set(flags "")
+  if(removed)
+    list(JOIN removed "," removed)
+    set(flags -C "target-feature=${removed}")
+  endif()
+  set(${out} "${flags}" PARENT_SCOPE)
+endfunction()
+
+# sunsafepoint_rust_features(OUT RUSTC TRIPLE FLAGS...): the target features rustc enables for
+# TRIPLE (empty: the host) with FLAGS (`--print cfg`, with the unstable ones: RUSTC_BOOTSTRAP=1
+# for this query), and OUT_ARCH and OUT_ABI, its `target_arch` and `target_abi`.
+function(sunsafepoint_rust_features out rustc triple)
+  set(target_args "")
+  if(triple)
+    set(target_args --target "${triple}")
+  endif()
+  execute_process(COMMAND "${CMAKE_COMMAND}" -E env RUSTC_BOOTSTRAP=1 "${rustc}" --print cfg ${target_args} ${ARGN}
+    OUTPUT_VARIABLE cfg ERROR_VARIABLE error RESULT_VARIABLE status)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "sunsafepoint: `${rustc} --print cfg ${target_args} ${ARGN}` failed:\n${error}")
+  endif()
+  string(REGEX MATCHALL "target_feature=\"[^\"]*\"" lines "${cfg}")
+  set(features "")
+  foreach(line IN LISTS lines)
+    string(REGEX REPLACE "target_feature=\"([^\"]*)\"" "\\1" feature "${line}")
+    list(APPEND features "${feature}")
+  endforeach()
+  set(${out} "${features}" PARENT_SCOPE)
+  foreach(key arch abi)
+    string(TOUPPER "${key}" upper)
+    set(value "")
+    if(cfg MATCHES "target_${key}=\"([^\"]*)\"")
+      set(value "${CMAKE_MATCH_1}")
+    endif()
+    set(${out}_${upper} "${value}" PARENT_SCOPE)
+  endforeach()
+endfunction()
+
+# The ELF machine (as readelf names it) of each Rust `target_arch`, for the processor check
+# of a given target before anything is built.
+set(_sunsafepoint_elf_machine_arm "ARM")
+set(_sunsafepoint_elf_machine_aarch64 "AArch64")
+set(_sunsafepoint_elf_machine_x86 "Intel 80386")
+set(_sunsafepoint_elf_machine_x86_64 "Advanced Micro Devices X86-64")
+set(_sunsafepoint_elf_machine_powerpc "PowerPC")
+set(_sunsafepoint_elf_machine_powerpc64 "PowerPC64")
+set(_sunsafepoint_elf_machine_riscv32 "RISC-V")
+set(_sunsafepoint_elf_machine_riscv64 "RISC-V")
+set(_sunsafepoint_elf_machine_sparc "Sparc")
+set(_sunsafepoint_elf_machine_sparc64 "Sparc v9")
+set(_sunsafepoint_elf_machine_mips "MIPS R3000")
+set(_sunsafepoint_elf_machine_mips64 "MIPS R3000")
+set(_sunsafepoint_elf_machine_m68k "MC68000")
+set(_sunsafepoint_elf_machine_msp430 "Texas Instruments msp430 microcontroller")
+set(_sunsafepoint_elf_machine_s390x "IBM S/390")
+set(_sunsafepoint_elf_machine_loongarch64 "LoongArch")
+set(_sunsafepoint_elf_machine_hexagon "QUALCOMM DSP6 Processor")
+set(_sunsafepoint_elf_machine_avr "Atmel AVR 8-bit microcontroller")
+set(_sunsafepoint_elf_machine_xtensa "Tensilica Xtensa Processor")
+
 # sunsafepoint_rust_target_abi(PREFIX RUSTC TRIPLE): the same fields as sunsafepoint_c_abi
 # (FAMILY, FLOAT, ENDIAN, POINTER) for a Rust target, from its target specification
-# (`--print target-spec-json`, unstable: RUSTC_BOOTSTRAP=1 for this query only).
+# (`--print target-spec-json`, unstable: RUSTC_BOOTSTRAP=1 for this query only), and
+# PREFIX_MACHINE, its ELF machine where known.
 function(sunsafepoint_rust_target_abi prefix rustc triple)
   execute_process(COMMAND "${CMAKE_COMMAND}" -E env RUSTC_BOOTSTRAP=1
                           "${rustc}" -Z unstable-options --print target-spec-json --target "${triple}"
@@ -292,7 +956,7 @@ function(sunsafepoint_rust_target_abi prefix rustc triple)
     message(FATAL_ERROR "sunsafepoint: ${rustc} does not know the Rust target '${triple}' "
       "(SUNSAFEPOINT_RUST_TARGET):\n${error}")
   endif()
-  foreach(key arch abi llvm-abiname llvm-floatabi target-endian target-pointer-width features)
+  foreach(key arch abi llvm-abiname llvm-floatabi target-endian target-pointer-width features rustc-abi)
     string(JSON value ERROR_VARIABLE missing GET "${spec}" "${key}")
     if(missing)
       set(value "")
@@ -318,11 +982,14 @@ function(sunsafepoint_rust_target_abi prefix rustc triple)
     endif()
   elseif(spec_abi STREQUAL "spe")
     set(float spe)
+  elseif(spec_abi STREQUAL "softfloat" OR spec_rustc-abi STREQUAL "softfloat")
+    set(float soft)
   endif()
   if(spec_features MATCHES "\\+soft-float")
     set(float soft)
   endif()
-  foreach(field family float endian pointer)
+  set(machine "${_sunsafepoint_elf_machine_${family}}")
+  foreach(field family float endian pointer machine)
     string(TOUPPER "${field}" upper)
     set(${prefix}_${upper} "${${field}}" PARENT_SCOPE)
   endforeach()
@@ -334,13 +1001,26 @@ set(_sunsafepoint_float_abi_soft "the soft-float ABI (floating-point arguments i
 set(_sunsafepoint_float_abi_single "the single-precision float ABI (doubles in integer registers)")
 set(_sunsafepoint_float_abi_spe "the SPE ABI (no classic FPU)")
 
-# sunsafepoint_check_rust_target(RUSTC TRIPLE C_PREFIX COMPILER_COMMAND): a
-# fatal error naming the ABI when TRIPLE contradicts the C compiler's (the C_PREFIX_* fields).
-function(sunsafepoint_check_rust_target rustc triple c compiler)
+# sunsafepoint_check_rust_target(RUSTC TRIPLE RUSTFLAGS C_PREFIX PROBE_PREFIX COMPILER_COMMAND):
+# a fatal error naming every difference when TRIPLE, with the codegen flags RUSTFLAGS (a
+# list), contradicts the C compiler: its macros (the C_PREFIX_* fields of sunsafepoint_c_abi)
+# and its object (PROBE_PREFIX_*, sunsafepoint_object_attributes). The processor family is
+# checked for every target, known to this module or not, through the ELF machine of the C
+# compiler's object.
+function(sunsafepoint_check_rust_target rustc triple rustflags c probe compiler)
   sunsafepoint_rust_target_abi(rust "${rustc}" "${triple}")
+  sunsafepoint_rust_features(features "${rustc}" "${triple}" ${rustflags})
   set(problems "")
   if(${c}_FAMILY AND NOT rust_FAMILY STREQUAL ${c}_FAMILY)
     list(APPEND problems "the processor: ${triple} is ${rust_FAMILY}, the C compiler's is ${${c}_FAMILY}")
+  elseif(${probe}_ELF AND NOT rust_MACHINE STREQUAL ${probe}_MACHINE)
+    if(rust_MACHINE)
+      list(APPEND problems "the processor: ${triple} is ${rust_FAMILY} (ELF machine ${rust_MACHINE}), the C compiler's objects are for ${${probe}_MACHINE}")
+    elseif(NOT ${c}_FAMILY)
+      list(APPEND problems "the processor: ${triple} is ${rust_FAMILY}, a family this build cannot match with the C compiler's (${${probe}_MACHINE}); give a C compiler of a known processor family")
+    endif()
+  elseif(NOT ${c}_FAMILY AND NOT ${probe}_ELF)
+    list(APPEND problems "the processor: the C compiler's macros and objects name no processor family to compare ${triple} (${rust_FAMILY}) with")
   endif()
   if(NOT rust_FLOAT STREQUAL ${c}_FLOAT)
     list(APPEND problems "the float ABI: ${triple} uses ${_sunsafepoint_float_abi_${rust_FLOAT}}, the C compiler ${_sunsafepoint_float_abi_${${c}_FLOAT}}")
@@ -351,19 +1031,73 @@ function(sunsafepoint_check_rust_target rustc triple c compiler)
   if(NOT rust_ENDIAN STREQUAL ${c}_ENDIAN)
     list(APPEND problems "the byte order: ${triple} is ${rust_ENDIAN} endian, the C compiler ${${c}_ENDIAN} endian")
   endif()
+  # The instruction set: extensions rustc would use that the C compiler's flags leave out.
+  list(JOIN rustflags " " shown_flags)
+  if(rust_FAMILY MATCHES "^riscv" AND ${c}_FAMILY STREQUAL rust_FAMILY)
+    list(JOIN ${c}_EXTENSIONS "" letters)
+    _sunsafepoint_riscv_extensions(allowed "rv${rust_POINTER}i${letters}")
+    set(beyond "")
+    foreach(feature IN LISTS features)
+      if(feature MATCHES "^([mafdc]|zca|zcf|zcd|zaamo|zalrsc|zmmul)$" AND NOT feature IN_LIST allowed)
+        list(APPEND beyond ${feature})
+      endif()
+    endforeach()
+    if(beyond)
+      list(JOIN beyond ", " beyond)
+      list(APPEND problems "the instruction set: ${triple} ${shown_flags} uses the extensions ${beyond}, which the C compiler's flags (rv${rust_POINTER}i${letters}) leave out")
+    endif()
+  elseif(rust_FAMILY STREQUAL "arm" AND ${probe}_ELF)
+    sunsafepoint_attribute_rustflags(needed ${probe} "${features}")
+    if(needed)
+      list(JOIN needed " " needed)
+      list(APPEND problems "the instruction set: ${triple} ${shown_flags} uses registers or instructions the C compiler's FPU lacks (its Tag_FP_arch '${${probe}_Tag_FP_arch}', Tag_Advanced_SIMD_arch '${${probe}_Tag_Advanced_SIMD_arch}'): ${needed} leaves them out")
+    endif()
+  elseif(rust_FAMILY MATCHES "^x86" AND "sse2" IN_LIST features AND NOT "sse2" IN_LIST ${c}_EXTENSIONS)
+    list(APPEND problems "the instruction set: ${triple} ${shown_flags} does its doubles in SSE2, which the C compiler's flags leave out (no __SSE2__)")
+  endif()
   if(problems)
     list(JOIN problems "\n  " problems)
     message(FATAL_ERROR "sunsafepoint: the Rust target ${triple} (SUNSAFEPOINT_RUST_TARGET) contradicts the C compiler "
       "(${compiler}; ${${c}_WHY}) in\n  ${problems}\n"
-      "Objects of the two would link and then compute garbage. Give the Rust target of the C "
-      "compiler's ABI, or leave SUNSAFEPOINT_RUST_TARGET empty to derive it.")
+      "Objects of the two would link and then compute garbage or trap. Give the Rust target "
+      "and flags of the C compiler's ABI and instruction set, or leave SUNSAFEPOINT_RUST_TARGET "
+      "and SUNSAFEPOINT_RUSTFLAGS empty to derive them.")
   endif()
 endfunction()
 
-# sunsafepoint_core_source(OUT_BUILD_STD OUT_WHY RUSTC TRIPLE): whether TRIPLE's `core` must
-# be built from the standard library's source (-Zbuild-std=core) or is installed; a fatal
-# error naming both ways when neither is there.
-function(sunsafepoint_core_source out_build_std out_why rustc triple)
+# sunsafepoint_c_identity(PREFIX MACROS PROBE_PREFIX): what an installed package records of
+# the C compiler it was built under, and what find_package compares with the consumer's:
+# PREFIX_FIELDS (the names) and PREFIX_<name> for the macros' processor, float ABI, byte
+# order, pointer width, instruction-set extensions and derived codegen flags, and the
+# compared build attributes of the compiler's object. Nothing here depends on the Rust
+# target or flags the library was given, so that an install is found under the toolchain
+# file it was built with.
+function(sunsafepoint_c_identity prefix macros probe)
+  sunsafepoint_c_abi(c "${macros}")
+  set(fields FAMILY ARCH FLOAT ENDIAN POINTER EXTENSIONS RUSTFLAGS)
+  foreach(field IN LISTS fields)
+    string(REPLACE ";" " " value "${c_${field}}")
+    set(${prefix}_${field} "${value}" PARENT_SCOPE)
+  endforeach()
+  if(${probe}_ELF)
+    foreach(field MACHINE CLASS DATA ${_sunsafepoint_attribute_tags})
+      set(${prefix}_${field} "${${probe}_${field}}" PARENT_SCOPE)
+      list(APPEND fields ${field})
+    endforeach()
+    # The e_flags that say the ABI (RISC-V's float ABI and compressed instructions, Arm's
+    # EABI version).
+    set(${prefix}_FLAGS "${${probe}_FLAGS}" PARENT_SCOPE)
+    list(APPEND fields FLAGS)
+  endif()
+  set(${prefix}_FIELDS "${fields}" PARENT_SCOPE)
+  set(${prefix}_WHY "${c_WHY}" PARENT_SCOPE)
+endfunction()
+
+# sunsafepoint_core_source(OUT_BUILD_STD OUT_WHY RUSTC TRIPLE MODE): whether TRIPLE's `core`
+# is built from the standard library's source (-Zbuild-std=core: where it is not installed,
+# or always with MODE `source`) or is installed; a fatal error naming both ways when the one
+# needed is not there.
+function(sunsafepoint_core_source out_build_std out_why rustc triple mode)
   execute_process(COMMAND "${rustc}" --print sysroot OUTPUT_VARIABLE sysroot
     OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE status)
   if(NOT status EQUAL 0)
@@ -371,12 +1105,16 @@ function(sunsafepoint_core_source out_build_std out_why rustc triple)
   endif()
   file(GLOB installed_core "${sysroot}/lib/rustlib/${triple}/lib/libcore-*.rlib")
   set(library_source "${sysroot}/lib/rustlib/src/rust/library")
-  if(installed_core)
+  if(installed_core AND NOT mode STREQUAL "source")
     set(${out_build_std} FALSE PARENT_SCOPE)
     set(${out_why} "installed in ${sysroot}/lib/rustlib/${triple}" PARENT_SCOPE)
   elseif(EXISTS "${library_source}/core/Cargo.toml")
     set(${out_build_std} TRUE PARENT_SCOPE)
-    string(CONCAT why "not installed in ${sysroot}/lib/rustlib/${triple}; built from the standard "
+    set(installed "not installed in ${sysroot}/lib/rustlib/${triple}")
+    if(installed_core)
+      set(installed "SUNSAFEPOINT_CORE=source")
+    endif()
+    string(CONCAT why "${installed}; built from the standard "
       "library's source in ${library_source} (-Zbuild-std=core, RUSTC_BOOTSTRAP=1)")
     set(${out_why} "${why}" PARENT_SCOPE)
   else()

@@ -8,7 +8,7 @@
  * SUNSAFEPOINT_STATUS_OK and SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR (the sun heading was
  * not finite; the no-sun guidance was written) mean the output message was written; every
  * other status means nothing was written. A failed reset only marks the config unusable.
- * Every pointer argument must be aligned to its type (8 bytes for each struct here); a
+ * Every pointer argument must be aligned to its type (that of double for each struct here); a
  * misaligned one is refused with SUNSAFEPOINT_STATUS_MISALIGNED_POINTER. Functions neither
  * allocate nor keep global state: separate configs may be used from separate threads.
  */
@@ -105,9 +105,9 @@
 #define SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT 7
 
 /**
- * A pointer argument was not aligned to its type (8 bytes for every struct of this
- * header). Nothing was read or written. (Since release 1.2.0; a misaligned pointer was
- * undefined behaviour before.)
+ * A pointer argument was not aligned to its type (every struct of this header has the
+ * alignment of `double`: 8 bytes, or 4 where the ABI aligns doubles to 4, as on i686).
+ * Nothing was read or written.
  */
 #define SUNSAFEPOINT_STATUS_MISALIGNED_POINTER 8
 
@@ -264,7 +264,7 @@ extern "C" {
  * (the tuning parameters take effect at the next update: see `SunSafePointConfig`).
  *
  * Refused, in this order: a NULL config (`SUNSAFEPOINT_STATUS_NULL_POINTER`) or one not
- * aligned to 8 bytes (`SUNSAFEPOINT_STATUS_MISALIGNED_POINTER`), neither read nor written;
+ * aligned to its type (`SUNSAFEPOINT_STATUS_MISALIGNED_POINTER`), neither read nor written;
  * `sHatBdyCmd` non-finite or of norm below `SUNSAFEPOINT_MIN_COMMANDED_AXIS_NORM`
  * (`SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`);
  * `minUnitMag` or `smallAngle` negative or non-finite, or `omega_RN_B` or `sunAxisSpinRate`
@@ -272,7 +272,7 @@ extern "C" {
  * `resetState`, which marks the config unusable: updates return
  * `SUNSAFEPOINT_STATUS_NOT_RESET` until a reset succeeds. No heap, no global state, no panic.
  *
- * @param config    module configuration, aligned to 8 bytes (`_Alignof(SunSafePointConfig)`);
+ * @param config    module configuration, aligned to `_Alignof(SunSafePointConfig)`;
  *                  must be valid for reads and writes, or NULL.
  * @param callTime  `[ns]` scheduler time; accepted for Basilisk parity, not used.
  * @return `SUNSAFEPOINT_STATUS_OK`, `SUNSAFEPOINT_STATUS_NULL_POINTER`,
@@ -316,11 +316,11 @@ int32_t SunSafePoint_reset(SunSafePointConfig *config, uint64_t callTime);
  * sun heading may have any magnitude, subnormal ones included; it counts as available when
  * its true norm exceeds `minUnitMag`. No heap, no global state, no panic.
  *
- * @param config             module configuration, reset successfully; aligned to 8 bytes.
+ * @param config             module configuration, reset successfully; aligned to its type.
  * @param callTime           `[ns]` scheduler time; accepted for Basilisk parity, not used.
- * @param sunDirectionInMsg  sun heading in `vehSunPntBdy`; aligned to 8 bytes.
- * @param imuInMsg           body rate in `AngVelBody` [rad/s]; aligned to 8 bytes.
- * @param attGuidanceOutMsg  output guidance message; aligned to 8 bytes.
+ * @param sunDirectionInMsg  sun heading in `vehSunPntBdy`; aligned to its type.
+ * @param imuInMsg           body rate in `AngVelBody` [rad/s]; aligned to its type.
+ * @param attGuidanceOutMsg  output guidance message; aligned to its type.
  * @return `SUNSAFEPOINT_STATUS_OK` or `SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR` (output
  *         written), or one of the refusals (nothing written).
  *
@@ -332,8 +332,8 @@ int32_t SunSafePoint_reset(SunSafePointConfig *config, uint64_t callTime);
  * # Safety
  * Each pointer is NULL, or misaligned (refused), or valid for the access its type implies
  * (the config and output writable), and no other thread accesses what it points to during
- * the call. Every struct of this header has the alignment of `double` (8 bytes on every
- * supported target): a pointer into a byte buffer must be aligned to it.
+ * the call. Every struct of this header has the alignment of `double` (8 bytes, or 4 where
+ * the ABI aligns doubles to 4, as on i686): a pointer into a byte buffer must be aligned to it.
  */
 int32_t SunSafePoint_update(SunSafePointConfig *config,
                             uint64_t callTime,
@@ -348,11 +348,11 @@ int32_t SunSafePoint_update(SunSafePointConfig *config,
  * On `SUNSAFEPOINT_STATUS_OK` and `SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR` the output
  * message was written; on every other status nothing was written.
  *
- * @param config             module configuration, reset successfully; aligned to 8 bytes.
+ * @param config             module configuration, reset successfully; aligned to its type.
  * @param callTime           `[ns]` scheduler time; accepted for Basilisk parity, not used.
- * @param sunDirectionInMsg  sun heading in `vehSunPntBdy`; aligned to 8 bytes.
- * @param imuInMsg           body rate in `omega_BN_B` [rad/s]; aligned to 8 bytes.
- * @param attGuidanceOutMsg  output guidance message; aligned to 8 bytes.
+ * @param sunDirectionInMsg  sun heading in `vehSunPntBdy`; aligned to its type.
+ * @param imuInMsg           body rate in `omega_BN_B` [rad/s]; aligned to its type.
+ * @param attGuidanceOutMsg  output guidance message; aligned to its type.
  * @return `SUNSAFEPOINT_STATUS_OK` or `SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR` (output
  *         written), or one of the refusals (nothing written).
  *

@@ -243,9 +243,10 @@ static void memo_checks(void) {
  * name would be library code that no run on a target executes (the object-code coverage of
  * docs/verification.md, "Object code on the Cortex-M4F", reads this program's run there).
  *
- * The policy (docs/input-policy.md, include/sunsafepoint.h): every struct of the header is
- * 8-byte aligned; a pointer that is not gets SUNSAFEPOINT_STATUS_MISALIGNED_POINTER and
- * nothing is read or written. Each pointer is misaligned alone, by each of 1 to 7 bytes (4:
+ * The policy (docs/input-policy.md, include/sunsafepoint.h): a pointer not aligned to its
+ * struct (_Alignof: 8 bytes, or 4 where the ABI aligns doubles to 4, as on i686) gets
+ * SUNSAFEPOINT_STATUS_MISALIGNED_POINTER and nothing is read or written. Each pointer is
+ * misaligned alone, by each of 1 to 7 bytes that is not a multiple of that alignment (4:
  * where a struct of doubles lands in memory aligned for 32-bit words only), holding a copy
  * of what the same call, aligned, acts on (an update accepts it; a reset accepts it, or
  * refuses it and so clears resetState), so that the alignment alone makes the difference;
@@ -315,6 +316,20 @@ static int policy_inputs_prepare(struct policy_inputs *p) {
 
 enum { MISPLACED_CONFIG, MISPLACED_SUN, MISPLACED_RATE };
 
+/* The alignment of each struct as this compiler lays it out (C99 has no _Alignof). */
+struct config_alignment { char c; SunSafePointConfig t; };
+struct nav_alignment { char c; NavAttMsgPayload t; };
+struct imu_alignment { char c; IMUSensorBodyMsgPayload t; };
+#define CONFIG_ALIGNMENT offsetof(struct config_alignment, t)
+
+/* Whether `offset` bytes past an aligned address misalign the argument `which`. */
+static int misaligns(int through_nav, int which, size_t offset) {
+    size_t alignment = which == MISPLACED_CONFIG ? CONFIG_ALIGNMENT
+                       : (which == MISPLACED_SUN || through_nav) ? offsetof(struct nav_alignment, t)
+                                                                 : offsetof(struct imu_alignment, t);
+    return offset % alignment != 0;
+}
+
 /* Whether one update through the entry point `through_nav` chooses, with argument `which`
  * misplaced by `offset` bytes and every other one as prepared, returned
  * SUNSAFEPOINT_STATUS_MISALIGNED_POINTER and changed nothing; and whether the same call,
@@ -347,7 +362,8 @@ static int misaligned_update_refused(int through_nav, int which, size_t offset) 
 }
 
 /* Whether a reset of a misplaced copy of `config` returned
- * SUNSAFEPOINT_STATUS_MISALIGNED_POINTER and wrote nothing, for each offset 1 to 7, where
+ * SUNSAFEPOINT_STATUS_MISALIGNED_POINTER and wrote nothing, for each offset 1 to 7 that
+ * misaligns it, where
  * the same reset of the aligned config returns `aligned_status`. */
 static int misaligned_reset_refused(const SunSafePointConfig *config, int32_t aligned_status) {
     SunSafePointConfig aligned = *config;
@@ -355,7 +371,9 @@ static int misaligned_reset_refused(const SunSafePointConfig *config, int32_t al
     size_t offset;
     int ok = SunSafePoint_reset(&aligned, 0) == aligned_status;
     for (offset = 1; offset < 8; offset++) {
-        SunSafePointConfig *misplaced = (SunSafePointConfig *)(void *)misplace(config, sizeof *config, offset, snapshot);
+        SunSafePointConfig *misplaced;
+        if (offset % CONFIG_ALIGNMENT == 0) continue;
+        misplaced = (SunSafePointConfig *)(void *)misplace(config, sizeof *config, offset, snapshot);
         ok &= SunSafePoint_reset(misplaced, 0) == SUNSAFEPOINT_STATUS_MISALIGNED_POINTER && room_unchanged(snapshot);
     }
     return ok;
@@ -390,7 +408,9 @@ static void policy_checks(void) {
     for (which = MISPLACED_CONFIG; which <= MISPLACED_RATE; which++) {
         for (through_nav = 0; through_nav < 2; through_nav++) {
             ok = 1;
-            for (offset = 1; offset < 8; offset++) ok &= misaligned_update_refused(through_nav, which, offset);
+            for (offset = 1; offset < 8; offset++) {
+                if (misaligns(through_nav, which, offset)) ok &= misaligned_update_refused(through_nav, which, offset);
+            }
             policy_result(through_nav ? "SunSafePoint_updateNav" : "SunSafePoint_update", argument[which], ok);
         }
     }

@@ -1,5 +1,6 @@
 /* Start-up code of the bare-metal example for a Cortex-M4F (QEMU's mps2-an386; the cross
- * test runs it on the Cortex-M7 of mps2-an500 too): the vector table, a reset handler that
+ * test runs it on the Cortex-M7 of mps2-an500 too, and the C checks on the Cortex-M33 of
+ * mps2-an505, with c_tests/boards/mps2/an505.ld): the vector table, a reset handler that
  * enables the FPU before any floating point, initialises .data and .bss and calls main, a
  * SysTick handler that counts ticks, and ARM semihosting for the console and the exit (QEMU
  * exits with status 0 if main returned 0, 1 otherwise). A flight image has its own

@@ -22,8 +22,12 @@ cross_cargo_dir="${SUNSAFEPOINT_CARGO_TARGET_DIR:-$work/cargo}"
 host_cargo_dir="${CARGO_TARGET_DIR:-$PWD/target}"
 mkdir -p "$work"
 
+# Ninja where it is installed, else CMake's default generator.
+generator=()
+if command -v ninja > /dev/null; then generator=(-G Ninja); fi
+
 bits_of() { grep '^sigma_BR bits = ' "$1" | tr -d '\r'; }
-configure() { cmake -S examples/integrator -G Ninja "$@" > "$work/configure.log" 2>&1 || { cat "$work/configure.log"; return 1; }; }
+configure() { cmake -S examples/integrator "${generator[@]}" "$@" > "$work/configure.log" 2>&1 || { cat "$work/configure.log"; return 1; }; }
 
 SUNSAFEPOINT_CARGO= configure -B "$work/host" -DSUNSAFEPOINT_CARGO_TARGET_DIR="$host_cargo_dir"
 cmake --build "$work/host" -j2 > "$work/host-build.log" 2>&1 || { cat "$work/host-build.log"; exit 1; }
@@ -55,7 +59,7 @@ grep 'sunsafepoint: Rust target' "$work/configure.log" | sed 's/^-- /    /'
 cmake --build "$work/add_subdirectory" -j2 > "$work/add_subdirectory.log" 2>&1 || { cat "$work/add_subdirectory.log"; exit 1; }
 check_apps "$work/add_subdirectory" add_subdirectory
 
-cmake -S . -B "$work/library" -G Ninja -DCMAKE_TOOLCHAIN_FILE="$toolchain" -DBUILD_TESTING=OFF \
+cmake -S . -B "$work/library" "${generator[@]}" -DCMAKE_TOOLCHAIN_FILE="$toolchain" -DBUILD_TESTING=OFF \
     -DSUNSAFEPOINT_CARGO_TARGET_DIR="$cross_cargo_dir" > "$work/library.log" 2>&1 || { cat "$work/library.log"; exit 1; }
 cmake --build "$work/library" -j2 >> "$work/library.log" 2>&1 || { cat "$work/library.log"; exit 1; }
 rm -rf "$work/prefix"

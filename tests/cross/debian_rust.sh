@@ -18,26 +18,38 @@ install_missing() {
     $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null
 }
 
-# The packages the five processors of tests/cross need (the memo checks on the Cortex-M
-# boards link newlib's semihosting C library, libnewlib-arm-none-eabi; the PowerPC and
-# RISC-V programs the cross C libraries, only recommended by the compilers).
+# The packages the processors of tests/cross need (the memo checks on the Cortex-M
+# boards link newlib's semihosting C library, libnewlib-arm-none-eabi; the Linux programs
+# the cross C libraries, only recommended by the compilers), and the compilers whose macros
+# and objects the derivation test (tests/rust_target/run.sh) configures with.
 CROSS_PACKAGES=(rustc-web cargo-web rust-web-src gcc-arm-none-eabi libnewlib-arm-none-eabi gcc-powerpc-linux-gnu
     libc6-dev-powerpc-cross gcc-riscv64-linux-gnu libc6-dev-riscv64-cross gcc-sparc64-linux-gnu qemu-user qemu-system-arm
-    qemu-system-sparc)
+    qemu-system-sparc gcc-aarch64-linux-gnu libc6-dev-arm64-cross gcc-arm-linux-gnueabihf libc6-dev-armhf-cross
+    gcc-i686-linux-gnu libc6-dev-i386-cross gcc-powerpc64-linux-gnu gcc-riscv64-unknown-elf gcc-mingw-w64-x86-64
+    gcc-mips-linux-gnu gcc-mips64el-linux-gnuabi64 gcc-s390x-linux-gnu)
 
-# The five processors, one line each: name, toolchain file (cmake/toolchains/NAME.cmake),
-# test board (c_tests/boards/; - for a Linux target, whose toolchain file names the
-# emulator), cargo target directory under target/, the Rust target CMake is to derive, and
-# the objdump mnemonics (extended regexes) of the square root and the fused multiply-add the
-# update is to use (- where the processor has none, or build.rs is not to use it). Two cargo
-# target directories, so that two builds can run at once (cargo builds one at a time in
-# each); the M4F and M7 share a triple but not codegen flags, so they take one each.
+# The processors, one line each: name, toolchain file, test board (c_tests/boards/; - where
+# the toolchain file names the emulator; "link" where none fits: the library is built, its
+# objects checked against the C compiler's and linked, nothing run), cargo target directory
+# under target/, the Rust target CMake is to derive, and the objdump mnemonics (extended
+# regexes) of the square root and the fused multiply-add the update is to use (- where the
+# processor has none, or build.rs is not to use it). Two cargo target directories, so that
+# two builds can run at once (cargo builds one at a time in each); the M4F and M7 share a
+# triple but not codegen flags, so they take one each. The project's own toolchain files are
+# in cmake/toolchains/; tests/cross/toolchains/ holds others, written as flight teams write
+# theirs.
 CROSS_PROCESSORS=(
-    "m4f cortex-m4f mps2-an386 cross-a thumbv7em-none-eabihf - -"
-    "m7 cortex-m7 mps2-an500 cross-b thumbv7em-none-eabihf vsqrt\.f64 vfn?m[as]\.f64"
-    "ppc powerpc-linux-gnu - cross-a powerpc-unknown-linux-gnu - \bfn?m(add|sub)\b"
-    "leon3 leon3 leon3 cross-b sparc-unknown-none-elf \bfsqrtd\b -"
-    "riscv64 riscv64-linux-gnu - cross-b riscv64gc-unknown-linux-gnu fsqrt\.d fn?m(add|sub)\.d"
+    "m4f cmake/toolchains/cortex-m4f.cmake mps2-an386 cross-a thumbv7em-none-eabihf - -"
+    "m7 cmake/toolchains/cortex-m7.cmake mps2-an500 cross-b thumbv7em-none-eabihf vsqrt\.f64 vfn?m[as]\.f64"
+    "ppc cmake/toolchains/powerpc-linux-gnu.cmake - cross-a powerpc-unknown-linux-gnu - \bfn?m(add|sub)\b"
+    "leon3 cmake/toolchains/leon3.cmake leon3 cross-b sparc-unknown-none-elf \bfsqrtd\b -"
+    "riscv64 cmake/toolchains/riscv64-linux-gnu.cmake - cross-b riscv64gc-unknown-linux-gnu fsqrt\.d fn?m(add|sub)\.d"
+    "a64 tests/cross/toolchains/aarch64-linux-gnu.cmake - cross-a aarch64-unknown-linux-gnu - -"
+    "armv7 tests/cross/toolchains/armv7-linux-gnueabihf.cmake - cross-b armv7-unknown-linux-gnueabihf vsqrt\.f64 -"
+    "r5f tests/cross/toolchains/cortex-r5f.cmake - cross-a armv7r-none-eabihf vsqrt\.f64 -"
+    "m33 tests/cross/toolchains/cortex-m33.cmake mps2-an505 cross-b thumbv8m.main-none-eabihf - -"
+    "i686 tests/cross/toolchains/i686-linux-gnu.cmake - cross-a i686-unknown-linux-gnu - -"
+    "rv32imaf tests/cross/toolchains/rv32imaf.cmake link cross-b riscv32imafc-unknown-none-elf - -"
 )
 
 # cross_processor NAME: sets toolchain, board, cargo_dir, triple, sqrt_pattern, fma_pattern.
@@ -58,12 +70,12 @@ configure_cross() {
     local name=$1 dir=$2 log=$3 board_arg=()
     shift 3
     cross_processor "$name"
-    [ "$board" = - ] || board_arg=(-DSUNSAFEPOINT_TEST_BOARD="$board")
-    if ! cmake -S . -B "$dir" -DCMAKE_TOOLCHAIN_FILE="cmake/toolchains/$toolchain.cmake" "${board_arg[@]}" \
+    [ "$board" = - ] || [ "$board" = link ] || board_arg=(-DSUNSAFEPOINT_TEST_BOARD="$board")
+    if ! cmake -S . -B "$dir" -DCMAKE_TOOLCHAIN_FILE="$PWD/$toolchain" "${board_arg[@]}" \
         -DCMAKE_BUILD_TYPE=Release -DSUNSAFEPOINT_CARGO=/usr/bin/cargo -DSUNSAFEPOINT_CARGO_TARGET_DIR="$PWD/target/$cargo_dir" \
         "$@" > "$log" 2>&1; then
         cat "$log"
-        echo "FAIL $name: cmake -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/$toolchain.cmake does not configure"
+        echo "FAIL $name: cmake -DCMAKE_TOOLCHAIN_FILE=$toolchain does not configure"
         return 1
     fi
 }

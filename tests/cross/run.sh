@@ -1,13 +1,23 @@
 #!/usr/bin/env bash
-# The C library on five other processors under QEMU, built as an integrator builds it: per
-# processor, CMake with the project's toolchain file (cmake/toolchains/, compiler and flags
-# only: the Rust target is derived from the C compiler) and, on bare metal, a test board
-# (c_tests/boards/), then the build and CTest on the target:
-#   m4f      cortex-m4f.cmake         SUNSAFEPOINT_TEST_BOARD=mps2-an386   Cortex-M4F (doubles in software)
-#   m7       cortex-m7.cmake          SUNSAFEPOINT_TEST_BOARD=mps2-an500   Cortex-M7 (double-precision FPU)
-#   ppc      powerpc-linux-gnu.cmake  (qemu-ppc, the toolchain's emulator) 32-bit big-endian PowerPC
-#   leon3    leon3.cmake              SUNSAFEPOINT_TEST_BOARD=leon3        SPARC V8 LEON3 (big-endian)
-#   riscv64  riscv64-linux-gnu.cmake  (qemu-riscv64)                       RISC-V RV64GC
+# The C library on other processors under QEMU, built as an integrator builds it: per
+# processor, CMake with a toolchain file (compiler and flags only: the Rust target is derived
+# from the C compiler, and the library's objects are checked against the C compiler's after
+# the build) and, on bare metal, a test board (c_tests/boards/), then the build and CTest on
+# the target. The processors (CROSS_PROCESSORS in tests/cross/debian_rust.sh):
+#   m4f      cortex-m4f.cmake, mps2-an386      Cortex-M4F (doubles in software)
+#   m7       cortex-m7.cmake, mps2-an500       Cortex-M7 (double-precision FPU)
+#   ppc      powerpc-linux-gnu.cmake           32-bit big-endian PowerPC (qemu-ppc)
+#   leon3    leon3.cmake, leon3                SPARC V8 LEON3 (big-endian)
+#   riscv64  riscv64-linux-gnu.cmake           RISC-V RV64GC (qemu-riscv64)
+#   a64      aarch64-linux-gnu.cmake           AArch64 Linux (qemu-aarch64)
+#   armv7    armv7-linux-gnueabihf.cmake       Armv7-A Linux, VFPv3-D16 (qemu-arm -cpu cortex-r5f)
+#   r5f      cortex-r5f.cmake                  Cortex-R5F, newlib semihosting (qemu-arm -cpu cortex-r5f)
+#   m33      cortex-m33.cmake, mps2-an505      Cortex-M33
+#   i686     i686-linux-gnu.cmake              32-bit x86 Linux with SSE2 (qemu-i386)
+#   rv32imaf rv32imaf.cmake                    RV32IMAF without compressed instructions: built
+#                                              and linked only, its code checked for 16-bit ones
+# and the Cortex-M4F's test board under toolchain files with link settings of their own
+# (tests/cross/boards.sh).
 # CTest runs there the memo and policy checks (memo.*, policy.*, both wirings) and
 # cross.bit_identity: c_tests/cross/check.c (the memo checks 1-7 and 50,000 hashed cases)
 # compared line for line with the same program built for x86-64 (every case's status, output
@@ -15,13 +25,16 @@
 # with an undefined reference to `sunsafepoint_panic_is_reachable` means a panic path is
 # reachable from an exported function (capi/runtime). Then, per processor, the derived Rust
 # target, that the update uses the processor's square root and fused multiply-add where
-# build.rs is to find them, and the library's share of the image; and the bare-metal example
-# (a 10 Hz guidance loop, examples/bare-metal) on the Cortex-M4F, and the integrator's
-# example (examples/integrator) on the PowerPC and the Cortex-M4F. One result line per
-# processor (and one per example); the exit status is non-zero if any fails. Installs
-# missing Debian packages (apt-get, --no-install-recommends). Needs cmake on PATH.
+# build.rs is to find them, and the library's share of the image. Before the builds, the
+# derivation test (tests/rust_target/run.sh) with the cross compilers; after them, the
+# bare-metal example (a 10 Hz guidance loop, examples/bare-metal) on the Cortex-M4F, the
+# integrator's example (examples/integrator) on the PowerPC and the Cortex-M4F, and one
+# install prefix holding several processors' installs, each found under its own toolchain
+# file. One result line per processor and check; the exit status is non-zero if any fails.
+# Installs missing Debian packages (apt-get, --no-install-recommends). Needs cmake on PATH.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
+command -v cmake > /dev/null || { echo "tests/cross/run.sh needs cmake on PATH (pip install cmake)" >&2; exit 1; }
 start=$SECONDS
 out=target/cross
 builds=build/cross
@@ -32,25 +45,41 @@ source tests/cross/debian_rust.sh
 install_missing "${CROSS_PACKAGES[@]}"
 mkdir -p "$out"
 
-names=(m4f m7 ppc leon3 riscv64) # CROSS_PROCESSORS of debian_rust.sh
+# The processors, and the two build lanes: one per cargo target directory.
+names=()
+lane_a=()
+lane_b=()
+for entry in "${CROSS_PROCESSORS[@]}"; do
+    read -r name _ _ cargo_dir _ <<< "$entry"
+    names+=("$name")
+    if [ "$cargo_dir" = cross-a ]; then lane_a+=("$name"); else lane_b+=("$name"); fi
+done
 
-# ---- The reference: the cross check built for the host ------------------------------------
+# ---- The reference: the cross check built for the host; the derivation test ---------------
 cmake -S . -B "$builds/host" -DCMAKE_BUILD_TYPE=Release -DSUNSAFEPOINT_CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$PWD/target}" \
     > "$out/host-configure.log" 2>&1 || { cat "$out/host-configure.log"; echo "FAIL: the host build does not configure"; exit 1; }
-
-# ---- Configure every processor, then build in two lanes (one per cargo target directory) ----
 failed=0
+t=$SECONDS
+if ctest --test-dir "$builds/host" -L cross_compilers -V > "$out/rust_target.log" 2>&1; then
+    printf 'PASS tests/rust_target/run.sh: %s [%d s]\n' "$(grep -oE '[0-9]+ passed, [0-9]+ failed' "$out/rust_target.log")" $((SECONDS - t))
+else
+    failed=1
+    printf 'FAIL tests/rust_target/run.sh [%d s]:\n' $((SECONDS - t))
+    grep -E "FAIL|passed, " "$out/rust_target.log" | sed 's/^/    /'
+fi
+
+# ---- Configure every processor, then build in the two lanes --------------------------------
 for name in "${names[@]}"; do
     configure_cross "$name" "$builds/$name" "$out/$name-configure.log" -DSUNSAFEPOINT_CROSS_REFERENCE="$PWD/$out/host.txt"
 done
-echo "building the host reference and the five processors' libraries and tests ($(/usr/bin/rustc --version))"
+echo "building the host reference and ${#names[@]} processors' libraries and tests ($(/usr/bin/rustc --version))"
 # lane NAME...: builds each, in turn, into $out/NAME-build.log; fails at the first that fails.
 lane() {
     local name
     for name in "$@"; do
         if ! cmake --build "$builds/$name" -j2 ${targets:+--target $targets} > "$out/$name-build.log" 2>&1; then
             echo "FAIL $name: the build failed ($out/$name-build.log):"
-            grep -E "undefined reference|error" "$out/$name-build.log" | head -5 | sed 's/^/    /'
+            grep -E "undefined reference|error|sunsafepoint: the library's objects|^  .*: Tag_|^  .*: e_flags" "$out/$name-build.log" | head -8 | sed 's/^/    /'
             if grep -q sunsafepoint_panic_is_reachable "$out/$name-build.log"; then
                 echo "    a panic is reachable from an exported function (undefined sunsafepoint_panic_is_reachable)"
             fi
@@ -58,13 +87,50 @@ lane() {
         fi
     done
 }
-(targets=cross_check lane host && lane m4f ppc) &
-lane_a=$!
-lane m7 leon3 riscv64 || failed=1
-wait "$lane_a" || failed=1
+(targets=cross_check lane host && lane "${lane_a[@]}") &
+lane_a_pid=$!
+built=1
+lane "${lane_b[@]}" || built=0
+wait "$lane_a_pid" || built=0
 build_done=$SECONDS
-[ "$failed" -eq 0 ] || exit 1
+[ "$built" -eq 1 ] || exit 1
 "$builds/host/c_tests/cross/cross_check" > "$out/host.txt"
+
+# link_only NAME: a processor no emulator here fits: the library's exports linked into a
+# freestanding image by the toolchain's compiler and flags, whose code must hold only
+# instructions of the compiler's instruction set (no 16-bit ones where it has no C
+# extension), beside the objects' check of the build.
+link_only() {
+    local name=$1 cc cflags library image exports sixteen thirty_two objdump
+    cross_processor "$name"
+    cc=$(sed -n 's/^set(CMAKE_C_COMPILER "\(.*\)")$/\1/p' "$builds/$name"/CMakeFiles/*/CMakeCCompiler.cmake)
+    cflags=$(sed -n 's/^CMAKE_C_FLAGS:[A-Z]*=//p' "$builds/$name/CMakeCache.txt")
+    library=$(cross_library "$name")
+    image="$out/$name.elf"
+    mapfile -t exports < <(nm -g --defined-only "$library" 2> /dev/null | awk '$3 ~ /^SunSafePoint_/ { print "-Wl,-u," $3 }')
+    # shellcheck disable=SC2086 # the toolchain's flags, word by word
+    if [ ${#exports[@]} -gt 0 ] && [ -n "$objects" ] &&
+        "$cc" $cflags -nostdlib -Wl,--gc-sections -Wl,-e,SunSafePoint_update "${exports[@]}" "$library" -o "$image" \
+            > "$out/$name-link.log" 2>&1; then
+        objdump="$(sed -n 's/^CMAKE_OBJDUMP:FILEPATH=//p' "$builds/$name/CMakeCache.txt")"
+        sixteen=$("$objdump" -d "$image" | grep -cE '^ +[0-9a-f]+:\s[0-9a-f]{4}\s' || true)
+        thirty_two=$("$objdump" -d "$image" | grep -cE '^ +[0-9a-f]+:\s[0-9a-f]{8}\s' || true)
+        if [ "$sixteen" -eq 0 ] && [ "$thirty_two" -gt 0 ] && ! readelf -h "$image" | grep -q RVC; then
+            printf 'PASS %-8s %s: %d exports linked, %d instructions, none of 16 bits [%d s]\n' "$name" "$toolchain" \
+                ${#exports[@]} "$thirty_two" $((SECONDS - t))
+        else
+            failed=1
+            printf 'FAIL %-8s %s: %s 16-bit instructions, e_flags %s\n' "$name" "$toolchain" "$sixteen" \
+                "$(readelf -h "$image" | sed -n 's/^ *Flags: *//p')"
+        fi
+    else
+        failed=1
+        printf 'FAIL %-8s %s: the library does not link (%s)\n' "$name" "$toolchain" "$out/$name-link.log"
+    fi
+    echo "    Rust target $derived (expected $triple), flags $flags"
+    echo "    ${objects:-FAIL: the build did not check the library's objects against the C compiler's}"
+    [ "$derived" = "$triple" ] || { failed=1; echo "FAIL $name: derived $derived, expected $triple"; }
+}
 
 # ---- CTest on each target, and what the images use ----------------------------------------
 for name in "${names[@]}"; do
@@ -72,6 +138,11 @@ for name in "${names[@]}"; do
     t=$SECONDS
     derived=$(sed -n 's/^-- sunsafepoint: Rust target \([^,]*\),.*/\1/p' "$out/$name-configure.log")
     flags=$(sed -n 's/^-- sunsafepoint: Rust flags \(.*\)/\1/p' "$out/$name-configure.log")
+    objects=$(sed 's| of [^ ]*/| of |' "$builds/$name/sunsafepoint_objects_checked.txt" 2> /dev/null || true)
+    if [ "$board" = link ]; then
+        link_only "$name"
+        continue
+    fi
     if ctest --test-dir "$builds/$name" --output-on-failure --timeout 300 -j2 > "$out/$name-ctest.log" 2>&1; then
         result=PASS
     else
@@ -82,11 +153,13 @@ for name in "${names[@]}"; do
         result=FAIL
         failed=1
     fi
-    setup="cmake/toolchains/$toolchain.cmake"
+    setup="$toolchain"
     [ "$board" = - ] || setup+=", SUNSAFEPOINT_TEST_BOARD=$board"
     printf '%s %-8s %s: %s [%d s]\n' "$result" "$name" "$setup" \
         "$(grep -E '^[0-9]+% tests passed' "$out/$name-ctest.log" || echo "ctest did not finish")" $((SECONDS - t))
     echo "    Rust target $derived (expected $triple), flags $flags"
+    echo "    ${objects:-FAIL: the build did not check the library's objects against the C compiler's}"
+    [ -n "$objects" ] || failed=1
     echo "    cross.bit_identity: $(grep -h -m1 -E 'cases bit-identical|differs from the host' \
         "$builds/$name/Testing/Temporary/LastTest.log" || echo "no result")"
     if [ "$result" = FAIL ]; then
@@ -114,6 +187,100 @@ for name in "${names[@]}"; do
     echo "    $(python3 tests/cross/library_text.py "$image.map" "$(cross_library "$name")" 2>&1)"
 done
 
+# ---- The test board under toolchain files with link settings of their own (boards.sh) ------
+t=$SECONDS
+if SUNSAFEPOINT_CARGO_TARGET_DIR="$PWD/target/cross-a" bash tests/cross/boards.sh > "$out/boards.txt" 2>&1; then
+    printf 'PASS m4f      tests/cross/boards.sh: %d cases [%d s]\n' "$(grep -c '^PASS' "$out/boards.txt")" $((SECONDS - t))
+else
+    failed=1
+    printf 'FAIL m4f      tests/cross/boards.sh [%d s]:\n' $((SECONDS - t))
+    grep -v '^PASS' "$out/boards.txt" | head -10 | sed 's/^/    /'
+fi
+
+# ---- One object whichever way core is obtained --------------------------------------------
+# x86-64 with the FMA extension, whose code variant reaches the instruction through the
+# unstable core::f64::math: the library built with the target's installed core (Debian's
+# rustc has it for x86-64) and with core built from source (SUNSAFEPOINT_CORE=source), the
+# same settings otherwise: the library's object (code and read-only data) is the same byte for
+# byte, and configure announced the variant build.rs chose (it fails otherwise; shown here too).
+t=$SECONDS
+routes_same=1
+for core in auto source; do
+    if ! cmake -S . -B "$builds/core-$core" -DSUNSAFEPOINT_CARGO=/usr/bin/cargo -DBUILD_TESTING=OFF \
+        -DSUNSAFEPOINT_RUST_TARGET=x86_64-unknown-linux-gnu -DSUNSAFEPOINT_RUSTFLAGS="-C target-feature=+fma" \
+        -DSUNSAFEPOINT_CORE=$core -DSUNSAFEPOINT_CARGO_TARGET_DIR="$PWD/target/core-$core" > "$out/core-$core.log" 2>&1 ||
+        ! cmake --build "$builds/core-$core" -j2 --target sunsafepoint_cargo_build >> "$out/core-$core.log" 2>&1; then
+        routes_same=0
+        echo "FAIL x86-64 with SUNSAFEPOINT_CORE=$core does not build ($out/core-$core.log)"
+        continue
+    fi
+    library="$PWD/target/core-$core/x86_64-unknown-linux-gnu/release/libsunsafepoint.a"
+    rm -rf "$out/core-$core"
+    mkdir -p "$out/core-$core"
+    (cd "$out/core-$core" && ar x "$library")
+    # The library's own object (LTO has merged into it what it uses of core), its code and
+    # read-only data section by section, without the file name.
+    object=$(ls "$out/core-$core"/sunsafepoint*.o)
+    for section in $(objdump -h "$object" | awk '$2 ~ /^\.(text|rodata)/ { print $2 }'); do
+        objdump -s -j "$section" "$object" | tail -n +4
+    done > "$out/core-$core.dump"
+done
+bytes=$(size -A "$out"/core-auto/sunsafepoint*.o 2> /dev/null | awk '$1 ~ /^\.(text|rodata)/ { n += $2 } END { print n + 0 }')
+variant=$(sed -n 's/^-- sunsafepoint: code variant \([^ ]*\) .*/\1/p' "$out/core-auto.log")
+if [ "$routes_same" -eq 1 ] && grep -q "core for x86_64-unknown-linux-gnu: installed" "$out/core-auto.log" &&
+    grep -q "SUNSAFEPOINT_CORE=source; built from" "$out/core-source.log" && [ -s "$out/core-auto.dump" ] &&
+    cmp -s "$out/core-auto.dump" "$out/core-source.dump" && [ "$variant" = "sqrt=libm,product=fma,finite=product" ]; then
+    printf 'PASS x86-64   one object with core installed and built from source: %d bytes of code and data, variant %s\n' \
+        "$bytes" "$variant"
+else
+    failed=1
+    echo "FAIL x86-64   the library's object differs with core installed and built from source, or the variant '$variant' is not sqrt=libm,product=fma,finite=product"
+    diff "$out/core-auto.dump" "$out/core-source.dump" 2> /dev/null | head -5 | sed 's/^/    /'
+fi
+if SUNSAFEPOINT_MATH_VARIANT=sqrt=libm,product=dekker,finite=class cargo build --locked -p sunsafepoint \
+    --target-dir "$PWD/target/core-announced" > "$out/core-announced.log" 2>&1; then
+    failed=1
+    echo "FAIL build.rs accepted a code variant other than its own"
+elif grep -q "configure announced the code variant 'sqrt=libm,product=dekker,finite=class', build.rs chose" "$out/core-announced.log"; then
+    printf 'PASS build.rs refuses a variant configure did not announce [%d s]\n' $((SECONDS - t))
+else
+    failed=1
+    echo "FAIL build.rs failed for another reason ($out/core-announced.log)"
+fi
+
+# ---- The objects' check refuses what a core cannot run -------------------------------------
+# Each processor's library checked as its build checks it (cmake/SunsafepointCheckObjects.cmake),
+# against the object of a C compiler whose flags allow less: the check must fail, naming the
+# attribute. (The PowerPC objects rustc makes carry no Tag_GNU_Power_ABI_FP: their float ABI
+# is checked at configure only.)
+object_cases=(
+    "m7|arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard|Tag_FP_arch 'FPv5/FP-D16 for ARMv8'"
+    "m4f|arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb|Tag_ABI_VFP_args 'VFP registers'"
+    "armv7|arm-linux-gnueabihf-gcc -mfpu=vfpv2|Tag_FP_arch 'VFPv3-D16'"
+    "r5f|arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard|Tag_CPU_arch_profile 'Realtime'"
+    "riscv64|riscv64-linux-gnu-gcc -march=rv64imafd|e_flags RVC"
+    "ppc|i686-linux-gnu-gcc|ELF MACHINE 'PowerPC'"
+)
+t=$SECONDS
+refused=0
+for entry in "${object_cases[@]}"; do
+    IFS='|' read -r name compiler want <<< "$entry"
+    read -r -a words <<< "$compiler"
+    echo 'double probe(double x, double y) { return x * y + x; }' > "$out/probe.c"
+    cp "$(cross_library "$name")" "$out/objects-$name.a"
+    if "${words[@]}" -c "$out/probe.c" -o "$out/probe-$name.o" &&
+        ! cmake -DREADELF=readelf -DLIBRARY="$out/objects-$name.a" -DPROBE="$out/probe-$name.o" -DSTAMP="$out/objects-$name.txt" \
+            -P cmake/SunsafepointCheckObjects.cmake > "$out/objects-$name.log" 2>&1 &&
+        tr -s ' \n' ' ' < "$out/objects-$name.log" | grep -qF -- "$want" && [ ! -e "$out/objects-$name.a" ]; then
+        refused=$((refused + 1))
+    else
+        failed=1
+        echo "FAIL the $name library against $compiler: not refused naming $want, or left in place ($out/objects-$name.log)"
+    fi
+done
+[ "$refused" -ne ${#object_cases[@]} ] || printf 'PASS objects: %d of %d libraries refused against a C compiler allowing less, naming the attribute [%d s]\n' \
+    "$refused" ${#object_cases[@]} $((SECONDS - t))
+
 # ---- The bare-metal example (examples/bare-metal): a 10 Hz guidance loop on the M4F ----------
 t=$SECONDS
 example=target/bare-metal/guidance_loop.elf
@@ -140,7 +307,7 @@ integrator() {
     cross_processor "$name"
     t=$SECONDS
     if SUNSAFEPOINT_CARGO=/usr/bin/cargo SUNSAFEPOINT_CARGO_TARGET_DIR="$PWD/target/$cargo_dir" \
-        bash examples/integrator/run.sh "$name" "cmake/toolchains/$toolchain.cmake" "cmake/toolchains/$other.cmake" \
+        bash examples/integrator/run.sh "$name" "$toolchain" "cmake/toolchains/$other.cmake" \
         "$@" > "$out/integrator-$name.txt" 2>&1; then
         printf 'PASS %-8s examples/integrator: add_subdirectory and find_package bit-identical to the host, %s refused [%d s]\n' \
             "$name" "$other" $((SECONDS - t))
@@ -153,6 +320,61 @@ integrator() {
 integrator ppc cortex-m4f qemu-ppc -L /usr/powerpc-linux-gnu
 integrator m4f cortex-m7 qemu-system-arm -M mps2-an386 -nographic -monitor none -serial null \
     -semihosting-config enable=on,target=native -kernel
+
+# ---- One install prefix for several processors ---------------------------------------------
+# A mission's SDK: the installs of several toolchain files in one prefix, among them one built
+# with a given Rust target and no flags (LEON3: the derived build passes -C target-cpu=leon3).
+# Under each toolchain file find_package takes the install built under it; under another it
+# refuses, naming each install and how it differs.
+t=$SECONDS
+sdk="$PWD/$out/sdk"
+rm -rf "$sdk"
+configure_cross leon3 "$builds/leon3-given" "$out/leon3-given-configure.log" -DBUILD_TESTING=OFF \
+    -DSUNSAFEPOINT_RUST_TARGET=sparc-unknown-none-elf -DSUNSAFEPOINT_CARGO_TARGET_DIR="$PWD/target/cross-given"
+if ! cmake --build "$builds/leon3-given" -j2 > "$out/leon3-given-build.log" 2>&1; then
+    failed=1
+    echo "FAIL leon3 with SUNSAFEPOINT_RUST_TARGET=sparc-unknown-none-elf: the build failed ($out/leon3-given-build.log)"
+fi
+sdk_names=(m4f m7 ppc leon3 leon3-given)
+for build in "${sdk_names[@]}"; do
+    cmake --install "$builds/$build" --prefix "$sdk" > "$out/sdk-install.log" 2>&1 || { failed=1; echo "FAIL: cmake --install $builds/$build"; }
+done
+# Each in its own directory: a library straight in lib/ would be every install's.
+if ls "$sdk"/lib/libsunsafepoint* > /dev/null 2>&1; then
+    failed=1
+    echo "FAIL: a cross install put its library in $sdk/lib/, where every other install puts its own"
+fi
+# consumer NAME LOG: configures examples/integrator under NAME's toolchain file against the SDK.
+consumer() {
+    cross_processor "$1"
+    rm -rf "$builds/sdk-$1"
+    cmake -S tests/cross/sdk_consumer -B "$builds/sdk-$1" -DCMAKE_TOOLCHAIN_FILE="$PWD/$toolchain" \
+        -DCMAKE_PREFIX_PATH="$sdk" > "$2" 2>&1
+}
+for name in m4f m7 ppc leon3; do
+    id=$(basename "$(ls "$builds/$name"/sunsafepoint-*.cmake)" .cmake)
+    id=${id#sunsafepoint-}
+    if consumer "$name" "$out/sdk-$name.log" && grep -q "sunsafepoint: found $id " "$out/sdk-$name.log" &&
+        grep -q "sunsafepoint::static is $sdk/lib/sunsafepoint/$id/libsunsafepoint.a" "$out/sdk-$name.log"; then
+        printf 'PASS %-8s find_package in the shared prefix: %s\n' "$name" \
+            "$(grep -o 'sunsafepoint: found [^ ]* ([^)]*)' "$out/sdk-$name.log")"
+    else
+        failed=1
+        printf 'FAIL %-8s find_package in the shared prefix did not take %s:\n' "$name" "$id"
+        grep -E "sunsafepoint|Error" "$out/sdk-$name.log" | head -5 | sed 's/^/    /'
+    fi
+done
+if consumer riscv64 "$out/sdk-riscv64.log"; then
+    failed=1
+    echo "FAIL riscv64  find_package in the shared prefix: accepted an install of another processor"
+elif [ "$(tr -s ' \n' ' ' < "$out/sdk-riscv64.log" | grep -o "was built for the Rust target" | wc -l)" -eq 4 ]; then
+    printf 'PASS %-8s find_package in the shared prefix refused, naming its 4 installs [%d s]\n' riscv64 $((SECONDS - t))
+    tr -s ' \n' ' ' < "$out/sdk-riscv64.log" | grep -o "sparc-unknown-none-elf-[0-9a-f]* was built[^;]*" | cut -c1-300 | sed 's/^/    /'
+else
+    failed=1
+    echo "FAIL riscv64  find_package in the shared prefix: refused without naming the 4 installs:"
+    sed 's/^/    /' "$out/sdk-riscv64.log" | tail -20
+fi
 
 # ---- The tree -----------------------------------------------------------------------------
 if [ -n "$lock_before" ] && [ "$(git hash-object Cargo.lock)" != "$lock_before" ]; then

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # CTest's emulator on the MPS2 boards: runs PROGRAM with its arguments on QEMU's MACHINE
-# (mps2-an386 or mps2-an500). The command line reaches the program through ARM semihosting
-# (c_tests/boards/mps2/semihosting.c), its output comes back on standard output, and QEMU
-# exits with the program's status (0, or 1 for a failure or a processor fault).
+# (mps2-an386, mps2-an500 or mps2-an505). The command line reaches the program through ARM
+# semihosting (c_tests/boards/mps2/semihosting.c), its output comes back on standard output,
+# and QEMU exits with the program's status (0, or 1 for a failure or a processor fault).
 # Usage: qemu.sh MACHINE PROGRAM [ARG...]
 set -euo pipefail
 machine=$1 program=$2

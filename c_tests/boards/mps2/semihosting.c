@@ -1,8 +1,8 @@
 /* The C runtime of a test program on QEMU's MPS2 boards (mps2-an386, Cortex-M4F; mps2-an500,
- * Cortex-M7), over the bare-metal example's start code (examples/bare-metal/startup.c: the
- * vector table, the FPU enabled, .data and .bss, and the exit through semihosting with
- * main's status) and newlib's semihosting C library (--specs=rdimon.specs, without its
- * start files). The test program's own main is compiled as sunsafepoint_test_main
+ * Cortex-M7; mps2-an505, Cortex-M33), over the bare-metal example's start code
+ * (examples/bare-metal/startup.c: the vector table, the FPU enabled, .data and .bss, and the
+ * exit through semihosting with main's status) and newlib's semihosting C library
+ * (--specs=rdimon.specs, without its start files). The test program's own main is compiled as sunsafepoint_test_main
  * (c_tests/boards/board.cmake); this main hands it the command line that QEMU's
  * -semihosting-config arg=... gives (SYS_GET_CMDLINE), split at spaces. */
 #include <stdint.h>

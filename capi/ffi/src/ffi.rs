@@ -62,9 +62,9 @@ pub const SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE: i32 = 6;
 /// Update: the guidance would not be finite (for example, a rate error that overflows).
 /// Nothing was written.
 pub const SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT: i32 = 7;
-/// A pointer argument was not aligned to its type (8 bytes for every struct of this
-/// header). Nothing was read or written. (Since release 1.2.0; a misaligned pointer was
-/// undefined behaviour before.)
+/// A pointer argument was not aligned to its type (every struct of this header has the
+/// alignment of `double`: 8 bytes, or 4 where the ABI aligns doubles to 4, as on i686).
+/// Nothing was read or written.
 pub const SUNSAFEPOINT_STATUS_MISALIGNED_POINTER: i32 = 8;
 
 /// The name of a status code, as the constant is spelt in the header (for example
@@ -127,7 +127,7 @@ fn usable<T>(ptr: *const T) -> bool {
 /// (the tuning parameters take effect at the next update: see `SunSafePointConfig`).
 ///
 /// Refused, in this order: a NULL config (`SUNSAFEPOINT_STATUS_NULL_POINTER`) or one not
-/// aligned to 8 bytes (`SUNSAFEPOINT_STATUS_MISALIGNED_POINTER`), neither read nor written;
+/// aligned to its type (`SUNSAFEPOINT_STATUS_MISALIGNED_POINTER`), neither read nor written;
 /// `sHatBdyCmd` non-finite or of norm below `SUNSAFEPOINT_MIN_COMMANDED_AXIS_NORM`
 /// (`SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS`);
 /// `minUnitMag` or `smallAngle` negative or non-finite, or `omega_RN_B` or `sunAxisSpinRate`
@@ -135,7 +135,7 @@ fn usable<T>(ptr: *const T) -> bool {
 /// `resetState`, which marks the config unusable: updates return
 /// `SUNSAFEPOINT_STATUS_NOT_RESET` until a reset succeeds. No heap, no global state, no panic.
 ///
-/// @param config    module configuration, aligned to 8 bytes (`_Alignof(SunSafePointConfig)`);
+/// @param config    module configuration, aligned to `_Alignof(SunSafePointConfig)`;
 ///                  must be valid for reads and writes, or NULL.
 /// @param callTime  `[ns]` scheduler time; accepted for Basilisk parity, not used.
 /// @return `SUNSAFEPOINT_STATUS_OK`, `SUNSAFEPOINT_STATUS_NULL_POINTER`,
@@ -201,11 +201,11 @@ pub unsafe extern "C" fn SunSafePoint_reset(config: *mut SunSafePointConfig, cal
 /// sun heading may have any magnitude, subnormal ones included; it counts as available when
 /// its true norm exceeds `minUnitMag`. No heap, no global state, no panic.
 ///
-/// @param config             module configuration, reset successfully; aligned to 8 bytes.
+/// @param config             module configuration, reset successfully; aligned to its type.
 /// @param callTime           `[ns]` scheduler time; accepted for Basilisk parity, not used.
-/// @param sunDirectionInMsg  sun heading in `vehSunPntBdy`; aligned to 8 bytes.
-/// @param imuInMsg           body rate in `AngVelBody` [rad/s]; aligned to 8 bytes.
-/// @param attGuidanceOutMsg  output guidance message; aligned to 8 bytes.
+/// @param sunDirectionInMsg  sun heading in `vehSunPntBdy`; aligned to its type.
+/// @param imuInMsg           body rate in `AngVelBody` [rad/s]; aligned to its type.
+/// @param attGuidanceOutMsg  output guidance message; aligned to its type.
 /// @return `SUNSAFEPOINT_STATUS_OK` or `SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR` (output
 ///         written), or one of the refusals (nothing written).
 ///
@@ -217,8 +217,8 @@ pub unsafe extern "C" fn SunSafePoint_reset(config: *mut SunSafePointConfig, cal
 /// # Safety
 /// Each pointer is NULL, or misaligned (refused), or valid for the access its type implies
 /// (the config and output writable), and no other thread accesses what it points to during
-/// the call. Every struct of this header has the alignment of `double` (8 bytes on every
-/// supported target): a pointer into a byte buffer must be aligned to it.
+/// the call. Every struct of this header has the alignment of `double` (8 bytes, or 4 where
+/// the ABI aligns doubles to 4, as on i686): a pointer into a byte buffer must be aligned to it.
 #[no_mangle]
 pub unsafe extern "C" fn SunSafePoint_update(
     config: *mut SunSafePointConfig,
@@ -241,11 +241,11 @@ pub unsafe extern "C" fn SunSafePoint_update(
 /// On `SUNSAFEPOINT_STATUS_OK` and `SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR` the output
 /// message was written; on every other status nothing was written.
 ///
-/// @param config             module configuration, reset successfully; aligned to 8 bytes.
+/// @param config             module configuration, reset successfully; aligned to its type.
 /// @param callTime           `[ns]` scheduler time; accepted for Basilisk parity, not used.
-/// @param sunDirectionInMsg  sun heading in `vehSunPntBdy`; aligned to 8 bytes.
-/// @param imuInMsg           body rate in `omega_BN_B` [rad/s]; aligned to 8 bytes.
-/// @param attGuidanceOutMsg  output guidance message; aligned to 8 bytes.
+/// @param sunDirectionInMsg  sun heading in `vehSunPntBdy`; aligned to its type.
+/// @param imuInMsg           body rate in `omega_BN_B` [rad/s]; aligned to its type.
+/// @param attGuidanceOutMsg  output guidance message; aligned to its type.
 /// @return `SUNSAFEPOINT_STATUS_OK` or `SUNSAFEPOINT_STATUS_NONFINITE_SUN_VECTOR` (output
 ///         written), or one of the refusals (nothing written).
 ///
