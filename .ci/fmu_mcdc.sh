@@ -20,16 +20,8 @@ cd "$(dirname "$0")/.."
 build=$PWD/build/fmu-mcdc
 profiles=$build/profraw
 
-missing=()
-for package in clang-22 libclang-rt-22-dev llvm-22; do
-    dpkg-query -W -f='${Status}' "$package" 2> /dev/null | grep -q "install ok installed" || missing+=("$package")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-    sudo_if_needed=""
-    if [ "$(id -u)" -ne 0 ]; then sudo_if_needed="sudo"; fi
-    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get update -qq
-    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null
-fi
+source .ci/debian_packages.sh
+install_missing clang-22 libclang-rt-22-dev llvm-22
 [ -x .venv/bin/python ] || { echo "no .venv: run bash .ci/test-all.sh (its setup) first" >&2; exit 1; }
 export PATH="$PWD/.venv/bin:$PATH"
 headers=$(python -c "import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), 'c-code'))")

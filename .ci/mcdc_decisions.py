@@ -1,13 +1,27 @@
-"""The decisions of the named Rust sources, and the ones that condition coverage cannot show
-to MC/DC.
+"""The decisions of the library, and the ones that condition coverage cannot show to MC/DC.
 
-Usage: python3 .ci/mcdc_decisions.py VERIFICATION_MD SOURCE...
+Usage: python3 .ci/mcdc_decisions.py VERIFICATION_MD SOURCE... [--mir MIR_FILE...]
 
-A decision is the condition of an `if` or `while` (a match guard included) or any other
-boolean expression made with `&&`, `||`, or `&`/`|` on booleans; its conditions are the
-operands those operators join (grouping parentheses and `!` looked through, function calls
-not: a boolean passed to a call is a decision of its own). Unit-test modules (`#[cfg(test)]`
-then `mod tests {`, to the closing `}` in column 0) are not library code and are skipped.
+Two readers, cross-checked: the sources themselves, and the compiler's mid-level IR of them
+(MIR_FILE: `rustc --emit=mir -Zmir-include-spans=on`, as the coverage stage writes it for
+each crate and code variant), which knows every value's type.
+
+From the sources: a decision is the condition of an `if` or `while` (a match guard
+included) or any other boolean expression made with `&&`, `||`, or `&`/`|` on booleans; its
+conditions are the operands those operators join (grouping parentheses and `!` looked
+through, function calls not: a boolean passed to a call is a decision of its own).
+Unit-test modules (`#[cfg(test)]` then `mod tests {`, to the closing `}` in column 0) are
+not library code and are skipped.
+
+From the MIR, in every function of the library (derived impls, constants and test code
+aside): each `switchInt` on a boolean is a branch, as `if`, `while`, guards, `&&` and `||`
+make them; and flagged, whatever the source looks like, are
+- `&`, `|` or `^` between booleans (locals, fields or calls alike),
+- a comparison of a value that combines several: two values joined by an integer `&`, `|`
+  or `^`, wrapping arithmetic (an unsigned range test), or a sum or fold over a loop (a
+  bit trick or an accumulated test standing for several conditions),
+- a boolean returned by a call into another crate other than a one-condition predicate
+  (`is_finite`, `is_null`, ...): `contains` of a range, `all` or `any` over an iterator.
 
 With short-circuit evaluation, 100 % condition coverage (every operand of `&&` and `||`
 evaluated both true and false, as rustc's `-Zcoverage-options=condition` measures) is
@@ -15,13 +29,16 @@ masking MC/DC for a decision of one condition or of one operator only. That argu
 not hold for, and rustc does not instrument, a decision that
 - mixes `&&` and `||` (or `&` and `|`),
 - uses `&` or `|` on booleans (every operand evaluated: no branch per condition),
-- is an `if let ... &&` chain, or a `matches!` with an `if` guard.
+- is an `if let ... &&` chain, or a `matches!` with an `if` guard,
+- or is flagged in the MIR as above.
 Each such decision must be split, or listed in the table of VERIFICATION_MD under the
 heading "Decisions shown by named tests", as a row
 `| SOURCE | decision text in backticks | tests in backticks (path::name) |`, the decision text
-as in the source with runs of white space as one space. The check fails on a flagged
-decision without a row, on a row that matches no flagged decision, and on a named test that
-does not exist (a `#[test]` function of that name in that file).
+as in the source (for a MIR finding: the text of its span) with runs of white space as one
+space. The check fails on a flagged decision without a row, on a row that matches no
+flagged decision, on a named test that does not exist (a `#[test]` function of that name in
+that file), and where the readers disagree: a `&`/`|` on booleans the one finds and the other
+does not, or a source `if`/`while` line where the MIR has no branch.
 
 Prints the decisions by number of conditions, the flagged ones, and the verdict.
 """
@@ -251,7 +268,7 @@ class Source:
             if out and not (
                 value in (")", "]", ",", ".", "?", ";", "(") and value != "(" or out.endswith(("(", "[", ".", "!", "::"))
             ):
-                if not (value == "(" and (out[-1].isalnum() or out[-1] in "_!")) and value not in ("::", "."):
+                if not (value in "([" and (out[-1].isalnum() or out[-1] in "_!")) and value not in ("::", "."):
                     out += " "
             out += value
         return out
@@ -328,6 +345,143 @@ class Source:
         return False
 
 
+MIR_SPAN = re.compile(r"// (?:scope \d+ at|in scope \d+ at) (\S+):(\d+):(\d+): (\d+):(\d+)")
+MIR_LOCAL = re.compile(r"^\s*let (?:mut )?(_\d+): (.*?);")
+MIR_ARGUMENT = re.compile(r"(_\d+): ([^,()]+(?:\([^()]*\))?[^,()]*)")
+MIR_ASSIGN = re.compile(r"^\s*(_\d+) = (.*?)(?:\s*->\s*\[[^\]]*\])?;\s*//")
+MIR_SWITCH = re.compile(r"^\s*switchInt\((?:move |copy )?(_\d+)\)")
+MIR_BINARY = re.compile(r"^(BitAnd|BitOr|BitXor|Shl|Shr|Lt|Le|Gt|Ge|Eq|Ne)\((.*)\)$")
+BIT_OPERATIONS = {"BitAnd", "BitOr", "BitXor", "Shl", "Shr"}
+COMPARISONS = {"Lt", "Le", "Gt", "Ge", "Eq", "Ne"}
+# Predicates of one condition each (a class or a comparison), wherever they are defined.
+ONE_CONDITION_PREDICATES = {
+    "is_finite", "is_nan", "is_infinite", "is_normal", "is_subnormal", "is_sign_negative", "is_sign_positive",
+    "is_null", "is_aligned", "is_some", "is_none", "is_ok", "is_err", "eq", "ne", "lt", "le", "gt", "ge",
+}
+# A value accumulated over a loop: a comparison of it tests every element at once.
+ACCUMULATORS = {"fold", "sum", "product"}
+DERIVED = ("::fmt", "::clone", "::eq", "::assert_fields_are_eq", "::hash")
+
+
+def mir_bodies(text: str):
+    """(header, lines) of each function body of a MIR dump (constants and promoteds aside)."""
+    header, lines = None, []
+    for line in text.splitlines():
+        if line.startswith(("fn ", "const ", "static ", "promoted")) and line.rstrip().endswith("{"):
+            header, lines = line, []
+        elif line == "}" and header is not None:
+            if header.startswith("fn "):
+                yield header, lines
+            header = None
+        elif header is not None:
+            lines.append(line)
+
+
+def called_function(call: str) -> str:
+    """`path::name` of a MIR call `path::<T>::name::<U>(args)`, generic arguments dropped."""
+    depth, end = 0, len(call)
+    for i in range(len(call) - 1, -1, -1):  # the argument list: the last top-level (...)
+        depth += {")": 1, "(": -1}.get(call[i], 0)
+        if depth == 0 and call[i] == "(":
+            end = i
+            break
+    callee = call[:end]
+    while re.search(r"<[^<>]*>", callee):
+        callee = re.sub(r"(::)?<[^<>]*>", "", callee)
+    return callee
+
+
+def span_text(span, root: Path) -> str:
+    file, line, col, end_line, end_col = span
+    lines = (root / file).read_text().splitlines()
+    if line == end_line:
+        text = lines[line - 1][col - 1 : end_col - 1]
+    else:
+        text = "\n".join([lines[line - 1][col - 1 :], *lines[line : end_line - 1], lines[end_line - 1][: end_col - 1]])
+    return " ".join(text.split())
+
+
+def mir_findings(mir_files, sources, root: Path):
+    """({(file, line, text): kind} of the flagged values, {file: set of lines with a branch},
+    {(file, line)} of the `&`/`|` between booleans), from the MIR of the library's functions."""
+    names = set()
+    for source in sources:
+        names |= set(re.findall(r"\bfn\s+([A-Za-z_][A-Za-z0-9_]*)", source.read_text()))
+    wanted = {str(source) for source in sources}
+    excluded = {str(source): test_module_lines(source) for source in sources}
+    flagged, branches, boolean_bit_ops, findings = {}, collections.defaultdict(set), set(), []
+    for mir in mir_files:
+        for header, lines in mir_bodies(Path(mir).read_text()):
+            name = header[3 : header.index("(")]
+            impl = re.search(r"<impl at (\S+):(\d+):", name)
+            if impl and name.endswith(DERIVED) and impl.group(1) in wanted:
+                if "derive(" in (root / impl.group(1)).read_text().splitlines()[int(impl.group(2)) - 1]:
+                    continue  # derived by the compiler
+            if name.startswith("tests::") or "::tests::" in name:
+                continue
+            types = dict(MIR_ARGUMENT.findall(header[header.index("(") : header.rindex(")")]))
+            for line in lines:
+                m = MIR_LOCAL.match(line)
+                if m:
+                    types[m.group(1)] = m.group(2)
+            # Locals that only feed an overflow or bounds check (`assert`): not decisions.
+            checks = set(re.findall(r"^\s*assert\((?:!)?(?:move |copy )?(_\d+)", "\n".join(lines), re.M))
+            tainted = set()  # locals made by combining values bit by bit, or by wrapping arithmetic
+            for line in lines:
+                span_match = MIR_SPAN.search(line)
+                if not span_match or span_match.group(1) not in wanted:
+                    continue
+                file = span_match.group(1)
+                span = (file, *map(int, span_match.groups()[1:]))
+                if span[1] in excluded[file]:
+                    continue
+                switch = MIR_SWITCH.match(line)
+                if switch:
+                    if types.get(switch.group(1)) == "bool":
+                        branches[file].add(span[1])
+                    continue
+                assign = MIR_ASSIGN.match(line)
+                if not assign:
+                    continue
+                target, value = assign.groups()
+                is_call = re.search(r"\)\s*->\s*\[", line) is not None
+                operands = re.findall(r"\b_\d+\b", value)
+                binary = MIR_BINARY.match(value)
+                if binary and binary.group(1) in BIT_OPERATIONS:
+                    if types.get(target) == "bool":
+                        boolean_bit_ops.add((file, span[1]))
+                        findings.append((span, "& or | on booleans"))
+                    elif binary.group(1) in ("BitAnd", "BitOr", "BitXor") and len(operands) == 2 or tainted & set(operands):
+                        tainted.add(target)  # two values combined into one
+                    continue
+                if binary and binary.group(1) in COMPARISONS:
+                    if tainted & set(operands) and target not in checks:
+                        findings.append((span, "bit trick in a comparison"))
+                    continue
+                if is_call:
+                    callee = called_function(value)
+                    method = callee.rsplit("::", 1)[-1]
+                    if method.startswith(("wrapping_", "overflowing_")) or method in ACCUMULATORS:
+                        tainted.add(target)
+                    elif types.get(target) == "bool" and method not in ONE_CONDITION_PREDICATES and method not in names:
+                        if not (method in ("call", "call_mut", "call_once") and "{closure@" in value):
+                            findings.append((span, f"predicate `{method}` of another crate"))
+                    continue
+                if tainted & set(operands) and not value.startswith(("&", "move &", "copy &")):
+                    tainted.add(target)
+    # The outermost of nested findings of one kind (`a & b & c` holds `a & b`).
+    for span, kind in findings:
+        file, line, col, end_line, end_col = span
+        inside = any(
+            other != span and other_kind == kind and other[0] == file
+            and (other[1], other[2]) <= (line, col) and (end_line, end_col) <= (other[3], other[4])
+            for other, other_kind in findings
+        )
+        if not inside:
+            flagged[(file, line, span_text(span, root))] = kind
+    return flagged, branches, boolean_bit_ops
+
+
 def read_table(doc: Path):
     """The rows of the "Decisions shown by named tests" table: (file, text, [tests])."""
     rows = []
@@ -348,27 +502,55 @@ def test_exists(root: Path, name: str) -> bool:
 
 
 def main() -> int:
-    doc, sources = Path(sys.argv[1]), [Path(s) for s in sys.argv[2:]]
+    arguments = sys.argv[1:]
+    mir_files = arguments[arguments.index("--mir") + 1 :] if "--mir" in arguments else []
+    arguments = arguments[: arguments.index("--mir")] if "--mir" in arguments else arguments
+    doc, sources = Path(arguments[0]), [Path(s) for s in arguments[1:]]
     root = Path(".")
     bool_functions = set()
     for source in sources:
         bool_functions |= set(re.findall(r"fn\s+([A-Za-z_][A-Za-z0-9_]*)\s*(?:<[^>]*>)?\([^)]*\)\s*->\s*bool\b", source.read_text()))
     by_conditions = collections.Counter()
     flagged = []
+    source_bit_ops, keyword_lines = set(), set()
     for source in sources:
         for line, text, conditions, kinds, flags in Source(source, bool_functions).decisions():
             by_conditions[conditions] += 1
             if flags:
                 flagged.append((str(source), line, " ".join(text.split()), conditions, flags))
+            if "& or | on booleans" in flags:
+                source_bit_ops.add((str(source), line))
+            if re.match(r"\s*(\}\s*else\s+)?(if|while)\b(?!\s+let\b)", source.read_text().splitlines()[line - 1]) and not kinds:
+                keyword_lines.add((str(source), line))
     print("decisions by number of conditions: " + ", ".join(f"{n}: {by_conditions[n]}" for n in sorted(by_conditions)))
     print(f"total: {sum(by_conditions.values())} decisions in {len(sources)} files")
-    rows = read_table(doc)
     failed = False
+    if mir_files:
+        found, branches, mir_bit_ops = mir_findings(mir_files, sources, root)
+        print(
+            f"MIR ({len(mir_files)} files): {sum(len(b) for b in branches.values())} lines with a branch on a "
+            f"boolean, {len(found)} values flagged"
+        )
+        known = {(file, text) for file, _, text, _, _ in flagged}
+        for (file, line, text), kind in sorted(found.items()):
+            if (file, text) not in known:
+                flagged.append((file, line, text, None, [kind]))
+                known.add((file, text))
+        for file, line in sorted(source_bit_ops ^ {(f, n) for f, n in mir_bit_ops}):
+            side = "the source reader" if (file, line) in source_bit_ops else "the MIR"
+            print(f"  {file}:{line}: only {side} finds `&` or `|` between booleans here")
+            failed = True
+        for file, line in sorted(keyword_lines):
+            if line not in branches.get(file, set()):
+                print(f"  {file}:{line}: an `if` or `while` of the source with no branch in the MIR of any variant")
+                failed = True
+    rows = read_table(doc)
     used = set()
     for file, line, text, conditions, flags in flagged:
         row = next((r for r in rows if r[0] == file and r[1] == text), None)
         verdict = "shown by " + ", ".join(row[2]) if row else "NOT SPLIT AND NOT SHOWN"
-        print(f"  {file}:{line}: {conditions} conditions, {'; '.join(flags)}: `{text}`: {verdict}")
+        count = f"{conditions} conditions, " if conditions else "MIR: "
+        print(f"  {file}:{line}: {count}{'; '.join(flags)}: `{text}`: {verdict}")
         if row is None:
             failed = True
             continue

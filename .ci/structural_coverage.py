@@ -1,4 +1,4 @@
-"""Line, branch and condition coverage of the named Rust sources, from `llvm-cov export`.
+"""Region, line, branch and condition coverage of the named Rust sources, from `llvm-cov export`.
 
 Usage: python3 .ci/structural_coverage.py LCOV_FILE JSON_FILE VERIFICATION_MD SOURCE...
 
@@ -8,7 +8,9 @@ branch regions that rustc's `-Zcoverage-options=condition` makes: one per `if`/`
 guard decision and one per operand of `&&` and `||`. Each region has two outcomes (true and
 false), summed over every test executable and every instantiation of its function. A region
 next to an `&&` or `||` is a condition of a lazy boolean; any other is a branch (a decision
-of one condition).
+of one condition). JSON_FILE also gives the code regions: the spans of code that run
+together (a `?` exit, each arm of a match, each operand of a lazy boolean is one of its own,
+whatever line it shares), each executed or not, summed the same way.
 
 Excluded: a file's unit-test module (`#[cfg(test)]` followed by `mod tests {`, up to its
 closing `}` in column 0, as rustfmt writes it): test code, not the library.
@@ -20,8 +22,10 @@ nothing fails (the table stays true). A source that the report does not name is 
 0 lines if it holds no `fn` outside its test module (declarations only), as excepted if every
 such `fn` is in the table, and fails otherwise.
 
-Prints one row per source and a total; exits non-zero unless every line, branch outcome and
-condition outcome outside the exceptions was executed.
+Prints one row per source and a total; exits non-zero unless every region, line, branch
+outcome and condition outcome outside the exceptions was executed, and unless the table under
+the heading "Rust: regions, lines, branches, conditions" in VERIFICATION_MD holds this run's
+figures (it prints the table to commit where it does not).
 """
 
 import json
@@ -86,6 +90,25 @@ def read_branches(path: Path) -> dict:
     return regions
 
 
+# The heading of VERIFICATION_MD's table of this run's figures, which must be the run's.
+TABLE_HEADING = "Rust: regions, lines, branches, conditions"
+CODE_REGION = 0  # llvm-cov's RegionKind: the other kinds are expansions, skipped, gaps, branches
+
+
+def read_code_regions(path: Path) -> dict:
+    """{file: {(line, col, end_line, end_col): execution count}}, summed."""
+    data = json.loads(path.read_text())["data"][0]
+    regions = {}
+    for function in data["functions"]:
+        for line, col, end_line, end_col, count, file_id, _, kind in function["regions"]:
+            if kind != CODE_REGION:
+                continue
+            key = str(Path(function["filenames"][file_id]).resolve())
+            spans = regions.setdefault(key, {})
+            spans[(line, col, end_line, end_col)] = spans.get((line, col, end_line, end_col), 0) + count
+    return regions
+
+
 def is_condition(lines: list, region) -> bool:
     """Whether the region is an operand of `&&` or `||` (text next to it, either side)."""
     line, col, end_line, end_col = region
@@ -96,14 +119,16 @@ def is_condition(lines: list, region) -> bool:
 
 def table_cells(doc: Path, heading: str) -> list:
     """The cells of each body row (three cells or more) of the table under the heading that
-    contains `heading`; the header row (first cell `source`) and the rule left out."""
+    contains `heading`; the header row (first cell `source`) and the rule left out. `\\|` in a
+    cell is a `|` of its text."""
     rows, inside = [], False
     for line in doc.read_text().splitlines():
         if line.startswith("#"):
             inside = heading in line
             continue
         if inside and line.startswith("|") and not re.match(r"^\|\s*-", line):
-            cells = [c.strip() for c in line.strip().strip("|").split("|")]
+            # A cell may hold `\|` (a `|` of code, escaped for Markdown).
+            cells = [c.strip().replace("\\|", "|") for c in re.split(r"(?<!\\)\|", line.strip().strip("|"))]
             if len(cells) >= 3 and cells[0] != "source":
                 rows.append(cells)
     return rows
@@ -120,12 +145,13 @@ def percent(covered: int, total: int) -> str:
 def main() -> int:
     lcov, report, doc = Path(sys.argv[1]), Path(sys.argv[2]), Path(sys.argv[3])
     sources = [Path(s) for s in sys.argv[4:]]
-    line_counts, branch_counts = read_lcov(lcov), read_branches(report)
+    line_counts, branch_counts, region_counts = read_lcov(lcov), read_branches(report), read_code_regions(report)
     exceptions = read_exceptions(doc)
     used_exceptions = set()
     width = max(len(str(s)) for s in sources)
-    print(f"{'file':<{width}}  {'lines':>11}  {'branch outcomes':>15}  {'condition outcomes':>18}  excepted  missed")
-    totals = {"lines": [0, 0], "branches": [0, 0], "conditions": [0, 0], "excepted": 0}
+    print(f"{'file':<{width}}  {'regions':>11}  {'lines':>11}  {'branch outcomes':>15}  {'condition outcomes':>18}  excepted  missed")
+    rows = []  # the figures as the table of VERIFICATION_MD shows them
+    totals = {"regions": [0, 0], "lines": [0, 0], "branches": [0, 0], "conditions": [0, 0], "excepted": 0}
     failed = False
     for source in sources:
         key = str(source.resolve())
@@ -160,7 +186,8 @@ def main() -> int:
                 for n, text in enumerate(text_lines, 1)
                 if excepted_line(n) and text.strip() and not text.strip().startswith(("//", "#["))
             )
-            print(f"{str(source):<{width}}  {'0/0':>11}  {'0/0':>15}  {'0/0':>18}  {excepted or '-':>8}  -")
+            print(f"{str(source):<{width}}  {'0/0':>11}  {'0/0':>11}  {'0/0':>15}  {'0/0':>18}  {excepted or '-':>8}  -")
+            rows.append([f"`{source}`", "0/0", "0/0", "0/0", "0/0", str(excepted or "-")])
             totals["excepted"] += excepted
             continue
         text_lines = source.read_text().splitlines()
@@ -175,6 +202,18 @@ def main() -> int:
             else:
                 missed.append(f"line {n}")
         counted_lines = len(lines) - excepted
+        regions = [0, 0]
+        for (line, col, _, _), count in sorted(region_counts.get(key, {}).items()):
+            if line in excluded:
+                continue
+            if count > 0:
+                regions[0] += 1
+                regions[1] += 1
+            elif excepted_line(line):
+                excepted += 1
+            else:
+                regions[1] += 1
+                missed.append(f"region {line}:{col}")
         outcomes = {"branches": [0, 0], "conditions": [0, 0]}
         for region, (true_count, false_count) in sorted(branch_counts.get(key, {}).items()):
             if region[0] in excluded:
@@ -188,10 +227,12 @@ def main() -> int:
                     excepted += 1
                 else:
                     outcomes[kind][1] += 1
-                    missed.append(f"{kind[:-1]} {region[0]}:{region[1]} never {value}")
+                    missed.append(f"{kind.removesuffix('es').removesuffix('s')} {region[0]}:{region[1]} never {value}")
         for index, (file, name, _) in enumerate(exceptions):
             if file == str(source) and name in excepted_functions and name in excepting:
                 used_exceptions.add(index)
+        totals["regions"][0] += regions[0]
+        totals["regions"][1] += regions[1]
         totals["lines"][0] += covered_lines
         totals["lines"][1] += counted_lines
         for kind in ("branches", "conditions"):
@@ -199,8 +240,10 @@ def main() -> int:
             totals[kind][1] += outcomes[kind][1]
         totals["excepted"] += excepted
         b, c = outcomes["branches"], outcomes["conditions"]
+        rows.append([f"`{source}`", f"{regions[0]}/{regions[1]}", f"{covered_lines}/{counted_lines}", f"{b[0]}/{b[1]}",
+                     f"{c[0]}/{c[1]}", str(excepted or "-")])
         print(
-            f"{str(source):<{width}}  {f'{covered_lines}/{counted_lines}':>11}  {f'{b[0]}/{b[1]}':>15}  "
+            f"{str(source):<{width}}  {f'{regions[0]}/{regions[1]}':>11}  {f'{covered_lines}/{counted_lines}':>11}  {f'{b[0]}/{b[1]}':>15}  "
             f"{f'{c[0]}/{c[1]}':>18}  {excepted or '-':>8}  " + (", ".join(missed) or "-")
         )
         failed = failed or bool(missed)
@@ -208,17 +251,25 @@ def main() -> int:
         if index not in used_exceptions and any(str(s) == file for s in sources):
             print(f"{doc}: exception `{name}` in {file} excepts nothing: everything in it is covered")
             failed = True
-    line_total, branch_total, condition_total = totals["lines"], totals["branches"], totals["conditions"]
+    region_total, line_total = totals["regions"], totals["lines"]
+    branch_total, condition_total = totals["branches"], totals["conditions"]
     print(
-        f"{'total':<{width}}  {f'{line_total[0]}/{line_total[1]}':>11}  {f'{branch_total[0]}/{branch_total[1]}':>15}  "
+        f"{'total':<{width}}  {f'{region_total[0]}/{region_total[1]}':>11}  {f'{line_total[0]}/{line_total[1]}':>11}  {f'{branch_total[0]}/{branch_total[1]}':>15}  "
         f"{f'{condition_total[0]}/{condition_total[1]}':>18}  {totals['excepted'] or '-':>8}"
     )
     print(
-        f"lines {percent(*line_total)}, branch outcomes {percent(*branch_total)}, condition outcomes "
+        f"regions {percent(*region_total)}, lines {percent(*line_total)}, branch outcomes {percent(*branch_total)}, condition outcomes "
         f"{percent(*condition_total)}; excepted lines and outcomes ({doc}, \"Justified exceptions\"): {totals['excepted']}"
     )
+    rows.append(["**total**"] + [f"{t[0]}/{t[1]}" for t in (region_total, line_total, branch_total, condition_total)]
+                + [str(totals["excepted"] or "-")])
+    if table_cells(doc, TABLE_HEADING) != rows:
+        print(f'{doc}: the table under "{TABLE_HEADING}" is not this run\'s; this run\'s:')
+        print("| source | regions | lines | branch outcomes | condition outcomes | excepted |\n|---|---|---|---|---|---|")
+        print("\n".join("| " + " | ".join(row) + " |" for row in rows))
+        failed = True
     if failed:
-        print("FAIL: 100 % of the lines, branch outcomes and condition outcomes is required", file=sys.stderr)
+        print("FAIL: 100 % of the regions, lines, branch outcomes and condition outcomes is required", file=sys.stderr)
         return 1
     return 0
 

@@ -18,11 +18,12 @@
 #   fuzz      a short libFuzzer run of reset and update
 #   python    the Basilisk extension built and installed, then pytest: Basilisk 2.12.1 and
 #             exact arithmetic as oracles, the extension, the FMUs, the requirements trace
-#   coverage  lines, branches and conditions of src/ and capi/*/src/ by the Rust tests:
-#             rustc's -C instrument-coverage -Zcoverage-options=condition, Debian's
+#   coverage  regions, lines, branches and conditions of src/ and capi/*/src/ by the Rust
+#             tests: rustc's -C instrument-coverage -Zcoverage-options=condition, Debian's
 #             llvm-profdata-22 and llvm-cov-22 (100 %, exceptions justified in
 #             docs/verification.md; the per-file table by .ci/structural_coverage.py), after
-#             the check that every decision is shown to MC/DC (.ci/mcdc_decisions.py); then
+#             the check that every decision is shown to MC/DC, from the sources and rustc's
+#             MIR of them (.ci/mcdc_decisions.py); then
 #             MC/DC and branches of the FMUs' C with clang-22 (.ci/fmu_mcdc.sh, 100 %,
 #             exceptions justified in docs/verification.md)
 #
@@ -49,19 +50,27 @@ step() { printf '\n==> %s  [%d s]\n' "$*" "$SECONDS"; }
 tree_state() { git status --porcelain; git diff | sha256sum; }
 tree_before="$(tree_state)"
 
-apt_install() {
-    local sudo_if_needed=""
-    if [ "$(id -u)" -ne 0 ]; then sudo_if_needed="sudo"; fi
-    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get update -qq
-    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "$@" > /dev/null
+source .ci/debian_packages.sh
+
+# The Debian packages of the stages after `lint` and `rust` install in the background while
+# those two run (they need none of them); each later stage waits for them first.
+packages_pid=""
+packages_ready() {
+    [ -n "$packages_pid" ] || return 0
+    if ! wait "$packages_pid"; then
+        cat build/packages.log >&2
+        echo "the Debian packages did not install (build/packages.log)" >&2
+        exit 1
+    fi
+    packages_pid=""
 }
 
 setup() {
     step "setup: system tools and the Python environment (.venv)"
-    # The Debian packages of every stage to run, in one apt-get call (each call is an
-    # `apt-get update` and a round of triggers). The stages' scripts still install what they
-    # miss themselves: these lists only spare them the calls.
-    local wanted=(pkg-config cppcheck) missing=() package stage
+    # The Debian packages of every stage to run, in one apt-get call (each call is a round
+    # of triggers). The stages' scripts still install what they miss themselves: these lists
+    # only spare them the calls.
+    local wanted=() stage
     # Debian's Rust with its standard library's source, and the MinGW-w64 linker.
     local fmu_windows_packages=(rustc-web cargo-web rust-web-src gcc-mingw-w64-x86-64)
     # CROSS_PACKAGES: the cross stage's (tests/cross/run.sh).
@@ -78,15 +87,13 @@ setup() {
             coverage) wanted+=(llvm-22 clang-22 libclang-rt-22-dev "${fmu_windows_packages[@]}") ;;
         esac
     done
-    for package in "${wanted[@]}"; do
-        dpkg-query -W -f='${Status}' "$package" 2> /dev/null | grep -q "install ok installed" || missing+=("$package")
-    done
     # Debian's python3 needs python3-venv for `python3 -m venv`.
-    python3 -c 'import ensurepip' 2> /dev/null || missing+=(python3-venv)
-    if [ ${#missing[@]} -gt 0 ]; then
-        echo "installing ${missing[*]}"
-        apt_install "${missing[@]}"
-    fi
+    local now=(pkg-config cppcheck)
+    python3 -c 'import ensurepip' 2> /dev/null || now+=(python3-venv)
+    install_missing "${now[@]}"
+    mkdir -p build
+    install_missing "${wanted[@]}" > build/packages.log 2>&1 &
+    packages_pid=$!
     python3 -m venv .venv
     .venv/bin/python -m pip install --quiet --disable-pip-version-check -r tests/requirements.txt
     export PATH="$PWD/.venv/bin:$PATH"
@@ -112,6 +119,7 @@ stage_rust() {
 }
 
 stage_c() {
+    packages_ready
     step "c: CMake build and CTest (install, consumer and ABI tests, the FMUs for Linux and Windows)"
     cmake -S . -B build/test -DCMAKE_BUILD_TYPE=Release -DSUNSAFEPOINT_CARGO_TARGET_DIR="$CARGO_TARGET_DIR" > /dev/null
     # `all` holds the FMUs here: their FMI headers come from the fmpy in .venv; naming them
@@ -127,22 +135,26 @@ stage_c() {
 }
 
 stage_cross() {
+    packages_ready
     step "cross: the derivation test, then eleven processors under QEMU: cmake -DCMAKE_TOOLCHAIN_FILE=<processor>.cmake, ctest (tests/cross/run.sh)"
     bash tests/cross/run.sh
 }
 
 stage_windows() {
+    packages_ready
     step "windows: the DLL, the static library and the FMUs' Windows binaries under Wine (tests/windows/run.sh)"
     # The FMUs are the `c` stage's, each holding its Linux and its Windows binary.
     SUNSAFEPOINT_FMU_BUILD_DIR="$PWD/build/test" bash tests/windows/run.sh
 }
 
 stage_fuzz() {
+    packages_ready
     step "fuzz: a short run"
     bash fuzz/run.sh 20
 }
 
 stage_python() {
+    packages_ready
     step "python: the Basilisk extension (basilisk/) built and installed"
     # Its CMake build takes the library from the shared cargo target directory too.
     SKBUILD_CMAKE_DEFINE="SUNSAFEPOINT_CARGO_TARGET_DIR=$CARGO_TARGET_DIR" \
@@ -153,16 +165,29 @@ stage_python() {
 }
 
 stage_coverage() {
-    step "coverage: decisions that condition coverage cannot show to MC/DC (.ci/mcdc_decisions.py)"
+    packages_ready
+    step "coverage: decisions that condition coverage cannot show to MC/DC, from the sources and the compiler's MIR (.ci/mcdc_decisions.py)"
     # The library's Rust: what goes into libsunsafepoint (unit-test modules are skipped).
     local sources=(src/*.rs capi/src/*.rs capi/*/src/*.rs)
-    python3 .ci/mcdc_decisions.py docs/verification.md "${sources[@]}"
-    step "coverage: lines, branches and conditions of src/ and capi/*/src/ by the Rust tests (-C instrument-coverage -Zcoverage-options=condition, llvm-cov; 100 % required)"
+    # The MIR of each crate of the library, with its spans: the core as the host builds it,
+    # and once more with the code of every other variant compiled in (the unit-test build
+    # holds both finiteness tests and Newton's square root; the flag adds the fused
+    # multiply-add's path of the exact product).
+    local mir=target/mir
+    mkdir -p "$mir"
+    local emit=(--emit="mir=$PWD/$mir/CRATE.mir" -Zmir-include-spans=on)
+    RUSTC_BOOTSTRAP=1 cargo rustc --locked --quiet -p sunsafepoint --lib -- "${emit[@]/CRATE/core}"
+    RUSTC_BOOTSTRAP=1 cargo rustc --locked --quiet -p sunsafepoint --lib --profile test -- "${emit[@]/CRATE/core-variants}" \
+        --cfg sunsafepoint_hardware_fma
+    RUSTC_BOOTSTRAP=1 cargo rustc --locked --quiet -p sunsafepoint-ffi --lib -- "${emit[@]/CRATE/ffi}"
+    RUSTC_BOOTSTRAP=1 cargo rustc --locked --quiet -p sunsafepoint-c-runtime --lib -- "${emit[@]/CRATE/runtime}"
+    python3 .ci/mcdc_decisions.py docs/verification.md "${sources[@]}" --mir "$mir"/*.mir
+    step "coverage: regions, lines, branches and conditions of src/ and capi/*/src/ by the Rust tests (-C instrument-coverage -Zcoverage-options=condition, llvm-cov; 100 % required)"
     # rustc's source-based coverage, read with Debian's LLVM tools of rustc's LLVM major
     # (rustc 1.95: LLVM 22; llvm-22 22.1.x reads its profiles). -Zcoverage-options=condition
     # (RUSTC_BOOTSTRAP: a -Z option on stable) makes every operand of && and || a branch
     # region of its own, beside those of if, while and match guards.
-    command -v llvm-profdata-22 > /dev/null && command -v llvm-cov-22 > /dev/null || apt_install llvm-22
+    install_missing llvm-22
     # Instrumented, so in a target directory of its own. The same tests as `rust` of the
     # default members (the core, the C crates), without the C ABI test: its C programs run in
     # processes of their own and add nothing here. No --target: with one, the crates that are
@@ -173,7 +198,10 @@ stage_coverage() {
     local cargo_test=(cargo test --locked --tests --target-dir "$dir")
     rm -rf "$dir/profraw"
     mkdir -p "$dir/profraw"
-    export RUSTC_BOOTSTRAP=1 RUSTFLAGS="-C instrument-coverage -Zcoverage-options=condition" \
+    # --cfg sunsafepoint_hardware_fma compiles in the one decision of a code variant the host
+    # does not ship (the exact product's test for the fused multiply-add, which core computes
+    # in software here, bit for bit as the instruction does); the split stays in use below it.
+    export RUSTC_BOOTSTRAP=1 RUSTFLAGS="-C instrument-coverage -Zcoverage-options=condition --cfg sunsafepoint_hardware_fma" \
         LLVM_PROFILE_FILE="$dir/profraw/%m-%p.profraw"
     # The test executables, for llvm-cov's -object.
     "${cargo_test[@]}" --no-run --quiet --message-format=json-render-diagnostics > "$dir/build.json"

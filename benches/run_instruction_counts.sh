@@ -4,15 +4,11 @@
 # SunSafePoint_update, Basilisk 2.12.1's compiled module and the plain C transcription of the
 # memo, per branch on the inputs of benches/run_c_bench.sh; then sunsafepoint's worst case
 # over every branch, path and refusal, and the stack bytes of each exported function.
-# Installs valgrind with apt-get if it is missing; uses the Python environment of
+# Installs valgrind if it is missing (.ci/debian_packages.sh); uses the Python environment of
 # .ci/test-all.sh (.venv), creating it if missing (bench_setup.sh).
 set -euo pipefail
-if ! command -v valgrind > /dev/null || [ ! -f /usr/include/valgrind/callgrind.h ]; then
-  sudo_if_needed=""
-  if [ "$(id -u)" -ne 0 ]; then sudo_if_needed="sudo"; fi
-  $sudo_if_needed apt-get update -qq
-  $sudo_if_needed apt-get install -y -qq valgrind > /dev/null
-fi
+source "$(dirname "$0")/../.ci/debian_packages.sh"
+install_missing valgrind
 source "$(dirname "$0")/bench_setup.sh" bench_instructions
 binary=build/bench/benches/c/bench_instructions
 out=build/bench/callgrind.out

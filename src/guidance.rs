@@ -73,9 +73,8 @@ pub struct Parameters {
 }
 
 /// What [`reset`] derives from valid [`Parameters`]: the module's state between updates.
-/// Made by [`reset`], or by [`Module::from_reset_state`] from the state a reset left in
-/// storage the caller owns (a C config), which checks what [`update`] does not check
-/// itself; so [`update`]'s guarantees cannot be bypassed from safe Rust.
+/// Made by [`reset`] and [`Module::with_tuning`], which check what [`update`] relies on, so
+/// [`update`]'s guarantees cannot be bypassed from safe Rust.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Module {
     pub(crate) parameters: Parameters,
@@ -116,6 +115,10 @@ impl Module {
     ///   ([`UpdateError::CommandedAxis`]).
     ///
     /// So no stored state can make an update succeed with a non-finite value or |σ| > 1.
+    ///
+    /// Not part of the Rust API (hidden, outside the crate's semantic versioning): the C
+    /// crate's path from a config to the core, which Rust callers do not need.
+    #[doc(hidden)]
     #[inline(always)]
     pub fn from_reset_state(parameters: Parameters, eHat180_B: Vector3<f64>) -> Result<Module, ResetError> {
         if both_non_negative_and_finite(parameters.minUnitMag, parameters.smallAngle) {

@@ -1,12 +1,14 @@
-//! The core crate (src/) is pure, safe Rust: the C ABI, its types and its `unsafe` code
-//! belong to the C API crate (capi/ffi/). This reads the core's sources and manifest and
-//! fails on anything of C that has crept back in.
+//! The core crate (src/) is pure Rust: the C ABI and its types belong to the C API crate
+//! (capi/ffi/). This reads the core's sources and manifest and fails on anything of C that
+//! has crept back in. `unsafe` code and the unsafe attributes `#[no_mangle]` and
+//! `#[export_name]` are rejected by the compiler (`#![forbid(unsafe_code)]` in src/lib.rs),
+//! so not scanned for here.
 
 use std::path::Path;
 
 /// Code tokens (outside comments) that only a C interface needs.
-const FORBIDDEN_WORDS: [&str; 4] = ["unsafe", "no_mangle", "c_char", "c_void"];
-const FORBIDDEN_TEXT: [&str; 5] = ["repr(C", "extern \"C\"", "core::ffi", "std::ffi", "export_name"];
+const FORBIDDEN_WORDS: [&str; 2] = ["c_char", "c_void"];
+const FORBIDDEN_TEXT: [&str; 4] = ["repr(C", "extern \"C\"", "core::ffi", "std::ffi"];
 
 /// The line without its `//` comment (the core has no `//` inside string literals).
 fn code_of(line: &str) -> &str {
@@ -30,7 +32,7 @@ fn violations(source: &str) -> Vec<String> {
 
 /// Verifies: SSP-BLD-7
 #[test]
-fn core_sources_hold_no_c_interface_and_no_unsafe() {
+fn core_sources_hold_no_c_interface() {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
     let mut found = Vec::new();
     let mut files = 0;
@@ -67,16 +69,9 @@ fn code_of_toml(line: &str) -> &str {
 /// Verifies: SSP-BLD-7
 #[test]
 fn the_scan_finds_each_forbidden_item() {
-    for code in [
-        "unsafe { x }",
-        "#[no_mangle]",
-        "#[repr(C)]",
-        "pub extern \"C\" fn f() {}",
-        "use core::ffi::CStr;",
-        "let p: *const c_char;",
-    ] {
+    for code in ["#[repr(C)]", "pub extern \"C\" fn f() {}", "use core::ffi::CStr;", "let p: *const c_char;"] {
         assert_eq!(violations(code).len(), 1, "{code}");
         assert!(violations(&format!("// {code}")).is_empty(), "{code} in a comment");
     }
-    assert!(violations("#![forbid(unsafe_code)]").is_empty());
+    assert!(violations("let c_char_count = 0;").is_empty(), "a word that contains a forbidden one");
 }

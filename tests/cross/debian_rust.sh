@@ -4,19 +4,8 @@
 # targets rustup's toolchain here lacks, and the five processors of the cross test,
 # configured through CMake.
 
-# install_missing PACKAGE...: installs those not installed yet (apt-get,
-# --no-install-recommends: with recommends, these packages together do not resolve).
-install_missing() {
-    local missing=() package sudo_if_needed=""
-    for package in "$@"; do
-        dpkg-query -W -f='${Status}' "$package" 2> /dev/null | grep -q "install ok installed" || missing+=("$package")
-    done
-    [ ${#missing[@]} -gt 0 ] || return 0
-    echo "installing ${missing[*]}"
-    if [ "$(id -u)" -ne 0 ]; then sudo_if_needed="sudo"; fi
-    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get update -qq
-    $sudo_if_needed env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null
-}
+# install_missing PACKAGE...: .ci/debian_packages.sh.
+source "$(dirname "${BASH_SOURCE[0]}")/../../.ci/debian_packages.sh"
 
 # The packages the processors of tests/cross need (the memo checks on the Cortex-M
 # boards link newlib's semihosting C library, libnewlib-arm-none-eabi; the Linux programs

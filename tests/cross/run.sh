@@ -72,12 +72,26 @@ fi
 for name in "${names[@]}"; do
     configure_cross "$name" "$builds/$name" "$out/$name-configure.log" -DSUNSAFEPOINT_CROSS_REFERENCE="$PWD/$out/host.txt"
 done
-echo "building the host reference and ${#names[@]} processors' libraries and tests ($(/usr/bin/rustc --version))"
-# lane NAME...: builds each, in turn, into $out/NAME-build.log; fails at the first that fails.
+# The libraries of the checks below the processors', built in the same lanes: x86-64 with
+# the FMA extension, with core installed and built from source (one object whichever way
+# core is obtained), and LEON3 with a given Rust target (one install prefix).
+for core in auto source; do
+    cmake -S . -B "$builds/core-$core" -DSUNSAFEPOINT_CARGO=/usr/bin/cargo -DBUILD_TESTING=OFF \
+        -DSUNSAFEPOINT_RUST_TARGET=x86_64-unknown-linux-gnu -DSUNSAFEPOINT_RUSTFLAGS="-C target-feature=+fma" \
+        -DSUNSAFEPOINT_CORE=$core -DSUNSAFEPOINT_CARGO_TARGET_DIR="$PWD/target/core-$core" > "$out/core-$core-configure.log" 2>&1 ||
+        { cat "$out/core-$core-configure.log"; echo "FAIL x86-64 with SUNSAFEPOINT_CORE=$core does not configure"; exit 1; }
+done
+configure_cross leon3 "$builds/leon3-given" "$out/leon3-given-configure.log" -DBUILD_TESTING=OFF \
+    -DSUNSAFEPOINT_RUST_TARGET=sparc-unknown-none-elf -DSUNSAFEPOINT_CARGO_TARGET_DIR="$PWD/target/cross-given"
+echo "building the host reference, ${#names[@]} processors' libraries and tests, and 3 more libraries ($(/usr/bin/rustc --version))"
+# lane BUILD[:TARGET]...: builds each (all its targets, or TARGET), in turn, into
+# $out/BUILD-build.log; fails at the first that fails.
 lane() {
-    local name
-    for name in "$@"; do
-        if ! cmake --build "$builds/$name" -j2 ${targets:+--target $targets} > "$out/$name-build.log" 2>&1; then
+    local entry name target
+    for entry in "$@"; do
+        name=${entry%%:*}
+        target=${entry#"$name"}
+        if ! cmake --build "$builds/$name" -j2 ${target:+--target ${target#:}} > "$out/$name-build.log" 2>&1; then
             echo "FAIL $name: the build failed ($out/$name-build.log):"
             grep -E "undefined reference|error|sunsafepoint: the library's objects|^  .*: Tag_|^  .*: e_flags" "$out/$name-build.log" | head -8 | sed 's/^/    /'
             if grep -q sunsafepoint_panic_is_reachable "$out/$name-build.log"; then
@@ -87,10 +101,10 @@ lane() {
         fi
     done
 }
-(targets=cross_check lane host && lane "${lane_a[@]}") &
+lane host:cross_check "${lane_a[@]}" core-auto:sunsafepoint_cargo_build core-source:sunsafepoint_cargo_build &
 lane_a_pid=$!
 built=1
-lane "${lane_b[@]}" || built=0
+lane "${lane_b[@]}" leon3-given || built=0
 wait "$lane_a_pid" || built=0
 build_done=$SECONDS
 [ "$built" -eq 1 ] || exit 1
@@ -204,16 +218,7 @@ fi
 # same settings otherwise: the library's object (code and read-only data) is the same byte for
 # byte, and configure announced the variant build.rs chose (it fails otherwise; shown here too).
 t=$SECONDS
-routes_same=1
 for core in auto source; do
-    if ! cmake -S . -B "$builds/core-$core" -DSUNSAFEPOINT_CARGO=/usr/bin/cargo -DBUILD_TESTING=OFF \
-        -DSUNSAFEPOINT_RUST_TARGET=x86_64-unknown-linux-gnu -DSUNSAFEPOINT_RUSTFLAGS="-C target-feature=+fma" \
-        -DSUNSAFEPOINT_CORE=$core -DSUNSAFEPOINT_CARGO_TARGET_DIR="$PWD/target/core-$core" > "$out/core-$core.log" 2>&1 ||
-        ! cmake --build "$builds/core-$core" -j2 --target sunsafepoint_cargo_build >> "$out/core-$core.log" 2>&1; then
-        routes_same=0
-        echo "FAIL x86-64 with SUNSAFEPOINT_CORE=$core does not build ($out/core-$core.log)"
-        continue
-    fi
     library="$PWD/target/core-$core/x86_64-unknown-linux-gnu/release/libsunsafepoint.a"
     rm -rf "$out/core-$core"
     mkdir -p "$out/core-$core"
@@ -226,9 +231,9 @@ for core in auto source; do
     done > "$out/core-$core.dump"
 done
 bytes=$(size -A "$out"/core-auto/sunsafepoint*.o 2> /dev/null | awk '$1 ~ /^\.(text|rodata)/ { n += $2 } END { print n + 0 }')
-variant=$(sed -n 's/^-- sunsafepoint: code variant \([^ ]*\) .*/\1/p' "$out/core-auto.log")
-if [ "$routes_same" -eq 1 ] && grep -q "core for x86_64-unknown-linux-gnu: installed" "$out/core-auto.log" &&
-    grep -q "SUNSAFEPOINT_CORE=source; built from" "$out/core-source.log" && [ -s "$out/core-auto.dump" ] &&
+variant=$(sed -n 's/^-- sunsafepoint: code variant \([^ ]*\) .*/\1/p' "$out/core-auto-configure.log")
+if grep -q "core for x86_64-unknown-linux-gnu: installed" "$out/core-auto-configure.log" &&
+    grep -q "SUNSAFEPOINT_CORE=source; built from" "$out/core-source-configure.log" && [ -s "$out/core-auto.dump" ] &&
     cmp -s "$out/core-auto.dump" "$out/core-source.dump" && [ "$variant" = "sqrt=libm,product=fma,finite=product" ]; then
     printf 'PASS x86-64   one object with core installed and built from source: %d bytes of code and data, variant %s\n' \
         "$bytes" "$variant"
@@ -329,12 +334,6 @@ integrator m4f cortex-m7 qemu-system-arm -M mps2-an386 -nographic -monitor none 
 t=$SECONDS
 sdk="$PWD/$out/sdk"
 rm -rf "$sdk"
-configure_cross leon3 "$builds/leon3-given" "$out/leon3-given-configure.log" -DBUILD_TESTING=OFF \
-    -DSUNSAFEPOINT_RUST_TARGET=sparc-unknown-none-elf -DSUNSAFEPOINT_CARGO_TARGET_DIR="$PWD/target/cross-given"
-if ! cmake --build "$builds/leon3-given" -j2 > "$out/leon3-given-build.log" 2>&1; then
-    failed=1
-    echo "FAIL leon3 with SUNSAFEPOINT_RUST_TARGET=sparc-unknown-none-elf: the build failed ($out/leon3-given-build.log)"
-fi
 sdk_names=(m4f m7 ppc leon3 leon3-given)
 for build in "${sdk_names[@]}"; do
     cmake --install "$builds/$build" --prefix "$sdk" > "$out/sdk-install.log" 2>&1 || { failed=1; echo "FAIL: cmake --install $builds/$build"; }

@@ -101,25 +101,16 @@ fn update_status(error: UpdateError) -> i32 {
     }
 }
 
-/// Returns `SUNSAFEPOINT_STATUS_NULL_POINTER` (NULL) or
-/// `SUNSAFEPOINT_STATUS_MISALIGNED_POINTER` (not aligned to its type) from the enclosing
-/// function, before anything is read through the pointer; otherwise evaluates to it.
-macro_rules! checked {
-    ($ptr:expr) => {{
-        let ptr = $ptr;
-        if ptr.is_null() {
-            return SUNSAFEPOINT_STATUS_NULL_POINTER;
-        }
-        if !ptr.is_aligned() {
-            return SUNSAFEPOINT_STATUS_MISALIGNED_POINTER;
-        }
-        ptr
-    }};
-}
-
-/// Neither NULL nor misaligned: what `checked!` lets through, as one value.
-fn usable<T>(ptr: *const T) -> bool {
-    !ptr.is_null() & ptr.is_aligned()
+/// `SUNSAFEPOINT_STATUS_NULL_POINTER` for NULL, `SUNSAFEPOINT_STATUS_MISALIGNED_POINTER` for
+/// a pointer not aligned to its type, `SUNSAFEPOINT_STATUS_OK` for one that may be read.
+fn pointer_status<T>(ptr: *const T) -> i32 {
+    if ptr.is_null() {
+        SUNSAFEPOINT_STATUS_NULL_POINTER
+    } else if ptr.is_aligned() {
+        SUNSAFEPOINT_STATUS_OK
+    } else {
+        SUNSAFEPOINT_STATUS_MISALIGNED_POINTER
+    }
 }
 
 /// Validates the parameters, normalises `sHatBdyCmd` in place and computes `eHat180_B`
@@ -148,7 +139,10 @@ fn usable<T>(ptr: *const T) -> bool {
 #[no_mangle]
 pub unsafe extern "C" fn SunSafePoint_reset(config: *mut SunSafePointConfig, callTime: u64) -> i32 {
     let _ = callTime;
-    let config = checked!(config);
+    let status = pointer_status(config);
+    if status != SUNSAFEPOINT_STATUS_OK {
+        return status;
+    }
     // SAFETY: non-NULL and aligned (checked above); the caller guarantees that it points to
     // a valid config that no other thread accesses during the call.
     let parameters = unsafe { parameters_at(config) };
@@ -300,13 +294,26 @@ unsafe fn update_with_rate<M>(
     rate_of: impl FnOnce(*const M) -> [f64; 3],
     attGuidanceOutMsg: *mut AttGuidMsgPayload,
 ) -> i32 {
-    // 1. Every pointer checked before anything is read: all four at once, and one by one in
-    // argument order (the documented order) only to name the first at fault.
-    if !(usable(config) & usable(sunDirectionInMsg) & usable(imuInMsg) & usable(attGuidanceOutMsg)) {
-        checked!(config);
-        checked!(sunDirectionInMsg);
-        checked!(imuInMsg);
-        checked!(attGuidanceOutMsg);
+    // 1. Every pointer checked before anything is read: all four at once (the statuses are
+    // non-zero only for a refusal), then, on a refusal, the first at fault in argument order
+    // (the documented order) named; when the first three are usable it is the fourth.
+    let statuses = [
+        pointer_status(config),
+        pointer_status(sunDirectionInMsg),
+        pointer_status(imuInMsg),
+        pointer_status(attGuidanceOutMsg),
+    ];
+    if (statuses[0] | statuses[1] | statuses[2] | statuses[3]) != SUNSAFEPOINT_STATUS_OK {
+        if statuses[0] != SUNSAFEPOINT_STATUS_OK {
+            return statuses[0];
+        }
+        if statuses[1] != SUNSAFEPOINT_STATUS_OK {
+            return statuses[1];
+        }
+        if statuses[2] != SUNSAFEPOINT_STATUS_OK {
+            return statuses[2];
+        }
+        return statuses[3];
     }
     // 2. The inputs, by value.
     // SAFETY: each pointer is non-NULL and aligned (checked above) and valid for reads (the
