@@ -1,4 +1,5 @@
-# The cross check (check.c): the memo checks 1-7 and 50,000 hashed cases, without libm. In a
+# The cross check (check.c): the memo checks 1-7 and 50,000 hashed cases, without libm, then
+# each export's worst paths with the stack painted (stack.c). In a
 # host build the program is the reference; in a cross build it runs on the target, and with
 # SUNSAFEPOINT_CROSS_REFERENCE (the host program's output) the test cross.bit_identity
 # compares its output with the host's line for line (bit_identity.cmake). On a test board it
@@ -13,7 +14,7 @@ elseif(SUNSAFEPOINT_TEST_BOARD STREQUAL "leon3")
 else()
   set(_platform hosted.c)
 endif()
-add_executable(cross_check check.c ${_platform} ${SUNSAFEPOINT_BOARD_START_SOURCES})
+add_executable(cross_check check.c stack.c ${_platform} ${SUNSAFEPOINT_BOARD_START_SOURCES})
 add_dependencies(sunsafepoint_c_tests cross_check)
 target_link_libraries(cross_check PRIVATE sunsafepoint::static)
 target_include_directories(cross_check PRIVATE ${SUNSAFEPOINT_BOARD_INCLUDE_DIRS})

@@ -1,12 +1,17 @@
 # cross.bit_identity: runs the target's cross_check under the emulator and compares its
 # output with the host's line for line: every case's hash, the memo and policy checks and the
-# summary.
+# summary; the lines of the painted stack (stack.c), the processor's own, are shown instead.
 #   cmake -DEMULATOR=<command, |-separated> -DPROGRAM=<cross_check> -DREFERENCE=<host output>
 #         -DOUTPUT=<target output> -P bit_identity.cmake
 string(REPLACE "|" ";" _emulator "${EMULATOR}")
 execute_process(COMMAND ${_emulator} "${PROGRAM}" OUTPUT_FILE "${OUTPUT}" RESULT_VARIABLE _status)
 file(STRINGS "${REFERENCE}" _host)
 file(STRINGS "${OUTPUT}" _target)
+# The painted stack of the worst paths is the processor's own: left out, and shown.
+list(FILTER _host EXCLUDE REGEX "^stack ")
+set(_stack ${_target})
+list(FILTER _stack INCLUDE REGEX "^stack ")
+list(FILTER _target EXCLUDE REGEX "^stack ")
 # count_lines(VAR REGEX LIST): how many lines of the list variable LIST match REGEX.
 function(count_lines var regex lines)
   set(_matching ${${lines}})
@@ -34,4 +39,7 @@ endforeach()
 if(NOT _status EQUAL 0 OR NOT _host_lines EQUAL _target_lines)
   message(FATAL_ERROR "exit status ${_status}, ${_target_lines} lines against the host's ${_host_lines}")
 endif()
+foreach(_s IN LISTS _stack)
+  message("${_s}")
+endforeach()
 message("memo checks ${_memo}/14 passed, policy checks ${_policy}/${_policy_all} passed, ${_cases} cases bit-identical to x86-64")

@@ -22,6 +22,8 @@
  * 4. A summary of the cases: the status and branch counts (each must be non-zero, so the
  *    set keeps covering every status and branch; the policy checks are not counted) and a
  *    hash of all case hashes.
+ * 5. Each export's worst paths with the stack painted (stack.c): lines "stack ...", whose
+ *    values are the processor's, which cross.bit_identity leaves out.
  *
  * No libm, no libc maths: only integer operations and the four IEEE basic operations,
  * which are correctly rounded on every target (build with -ffp-contract=off).
@@ -31,6 +33,7 @@
 
 #include "../common/update_inputs.h"
 #include "platform.h"
+#include "stack.h"
 #include "sunsafepoint.h"
 
 #define CASES 50000L
@@ -943,5 +946,6 @@ int cross_test_main(long verbose_case) {
     out_char('\n');
     out_str(failures == 0 ? "END PASSED\n" : "END FAILED\n");
     out_flush();
+    stack_checks();
     return failures;
 }

@@ -25,7 +25,9 @@
 # with an undefined reference to `sunsafepoint_panic_is_reachable` means a panic path is
 # reachable from an exported function (capi/runtime). Then, per processor, the derived Rust
 # target, that the update uses the processor's square root and fused multiply-add where
-# build.rs is to find them, and the library's share of the image. Before the builds, the
+# build.rs is to find them, the library's share of the image, and each export's worst-case
+# stack bounded from the image's code (tests/cross/stack_bound.py), whose table
+# docs/targets.md must show. Before the builds, the
 # derivation test (tests/rust_target/run.sh) with the cross compilers; after them, the
 # bare-metal example (a 10 Hz guidance loop, examples/bare-metal) on the Cortex-M4F, the
 # integrator's example (examples/integrator) on the PowerPC and the Cortex-M4F, and one
@@ -121,12 +123,13 @@ link_only() {
     cflags=$(sed -n 's/^CMAKE_C_FLAGS:[A-Z]*=//p' "$builds/$name/CMakeCache.txt")
     library=$(cross_library "$name")
     image="$out/$name.elf"
+    rm -f "$image"
+    objdump="$(sed -n 's/^CMAKE_OBJDUMP:FILEPATH=//p' "$builds/$name/CMakeCache.txt")"
     mapfile -t exports < <(nm -g --defined-only "$library" 2> /dev/null | awk '$3 ~ /^SunSafePoint_/ { print "-Wl,-u," $3 }')
     # shellcheck disable=SC2086 # the toolchain's flags, word by word
     if [ ${#exports[@]} -gt 0 ] && [ -n "$objects" ] &&
         "$cc" $cflags -nostdlib -Wl,--gc-sections -Wl,-e,SunSafePoint_update "${exports[@]}" "$library" -o "$image" \
             > "$out/$name-link.log" 2>&1; then
-        objdump="$(sed -n 's/^CMAKE_OBJDUMP:FILEPATH=//p' "$builds/$name/CMakeCache.txt")"
         sixteen=$("$objdump" -d "$image" | grep -cE '^ +[0-9a-f]+:\s[0-9a-f]{4}\s' || true)
         thirty_two=$("$objdump" -d "$image" | grep -cE '^ +[0-9a-f]+:\s[0-9a-f]{8}\s' || true)
         if [ "$sixteen" -eq 0 ] && [ "$thirty_two" -gt 0 ] && ! readelf -h "$image" | grep -q RVC; then
@@ -144,6 +147,41 @@ link_only() {
     echo "    Rust target $derived (expected $triple), flags $flags"
     echo "    ${objects:-FAIL: the build did not check the library's objects against the C compiler's}"
     [ "$derived" = "$triple" ] || { failed=1; echo "FAIL $name: derived $derived, expected $triple"; }
+    [ ! -e "$image" ] || stack_bound "$name" "$objdump" "$image"
+}
+
+# stack_bound NAME OBJDUMP IMAGE [CTEST_LOG]: the worst-case stack of each export, bounded
+# from the code of IMAGE, linked with the processor's archive (tests/cross/stack_bound.py),
+# a row of the table that docs/targets.md must show; and the stack the worst paths painted
+# there (c_tests/cross/stack.c, in CTEST_LOG), which must be within it.
+stack_rows=()
+painted_rows=()
+stack_bound() {
+    local name=$1 bounds export bound painted worst painted_cells=""
+    if python3 tests/cross/stack_bound.py "$2" "$3" "$(cross_library "$name")" > "$out/$name-stack.txt" 2>&1; then
+        bounds=$(sed -n 's/^SunSafePoint_\([A-Za-z]*\): \([0-9]*\) bytes.*/\1 \2/p' "$out/$name-stack.txt")
+        echo "    worst-case stack (bytes): $(paste -sd, <<< "$bounds" | sed 's/,/, /g'), no recursion, no call through a register"
+        stack_rows+=("| $name | $(awk '{ print $2 }' <<< "$bounds" | paste -sd'|' | sed 's/|/ | /g') |")
+        [ -n "${4:-}" ] || return 0
+        while read -r export bound; do
+            painted="" worst=""
+            read -r painted worst < <(sed -n "s/^stack SunSafePoint_$export \([0-9]*\) \(.*\)/\1 \2/p" "$4" | head -n 1) || true
+            if [ -z "$painted" ] || [ "$painted" -gt "$bound" ]; then
+                failed=1
+                echo "FAIL $name: SunSafePoint_$export painted ${painted:-nothing} bytes on its worst paths, bound $bound"
+            elif [ "$export" = update ] || [ "$export" = reset ]; then
+                echo "    painted on the worst paths: $export $painted of $bound bytes (margin $((bound - painted)), $worst)"
+            fi
+            if [ "$export" = update ] || [ "$export" = reset ]; then
+                painted_cells+=" ${painted:-nothing} of $bound ($worst) |"
+            fi
+        done <<< "$bounds"
+        painted_rows+=("| $name |$painted_cells")
+    else
+        failed=1
+        echo "FAIL $name: the worst-case stack is not bounded ($out/$name-stack.txt):"
+        grep '^FAIL' "$out/$name-stack.txt" | head -5 | sed 's/^/    /'
+    fi
 }
 
 # ---- CTest on each target, and what the images use ----------------------------------------
@@ -199,7 +237,43 @@ for name in "${names[@]}"; do
         fi
     done
     echo "    $(python3 tests/cross/library_text.py "$image.map" "$(cross_library "$name")" 2>&1)"
+    stack_bound "$name" "$objdump" "$image" "$builds/$name/Testing/Temporary/LastTest.log"
 done
+
+# ---- The worst-case stack table of docs/targets.md is this run's ---------------------------
+{
+    echo "| processor | $(nm -g --defined-only "$(cross_library m4f)" 2> /dev/null |
+        sed -n 's/.* T \(SunSafePoint_[A-Za-z]*\)$/\1/p' | LC_ALL=C sort -u | sed 's/.*/`&`/' | paste -sd'|' | sed 's/|/ | /g') |"
+    echo "|---|---|---|---|---|---|"
+    printf '%s\n' "${stack_rows[@]}"
+    echo "| processor | \`SunSafePoint_reset\`, painted of the bound (worst case) | \`SunSafePoint_update\`, painted of the bound (worst case) |"
+    echo "|---|---|---|"
+    printf '%s\n' "${painted_rows[@]}"
+} > "$out/stack_bounds.md"
+if diff -u <(sed -n '/^## Worst-case stack/,/^## /p' docs/targets.md | grep '^|') "$out/stack_bounds.md" > "$out/stack_bounds.diff"; then
+    echo "PASS docs/targets.md: the worst-case stack table is this run's (${#stack_rows[@]} processors)"
+else
+    failed=1
+    echo "FAIL docs/targets.md: the worst-case stack table is not this run's ($out/stack_bounds.diff); this run's:"
+    sed 's/^/    /' "$out/stack_bounds.md"
+fi
+
+# The README's stack column: the bound of SunSafePoint_update on each flight processor.
+readme_stack_ok=1
+for entry in "m4f|Cortex-M4F" "m7|Cortex-M7" "ppc|PowerPC 32" "leon3|SPARC LEON3" "riscv64|RISC-V RV64GC"; do
+    IFS='|' read -r name label <<< "$entry"
+    want=$(sed -n 's/^SunSafePoint_update: \([0-9]*\) bytes.*/\1/p' "$out/$name-stack.txt" 2> /dev/null)
+    got=$(awk -F' *[|] *' -v label="$label" 'index($2, label) == 1 { print $5 }' README.md)
+    if [ -z "$want" ] || [ "$got" != "$want" ]; then
+        readme_stack_ok=0
+        echo "FAIL README.md: the stack of $label is '$got', this run's bound '${want:-none}'"
+    fi
+done
+if [ "$readme_stack_ok" -eq 1 ]; then
+    echo "PASS README.md: the stack column is this run's bound for the 5 flight processors"
+else
+    failed=1
+fi
 
 # ---- The test board under toolchain files with link settings of their own (boards.sh) ------
 t=$SECONDS

@@ -11,7 +11,7 @@
 #    cmake/toolchains/x86_64-w64-mingw32.cmake (target/windows/dist/: sunsafepoint.dll, its
 #    import libraries libsunsafepoint.dll.a and sunsafepoint.dll.lib, libsunsafepoint.a); in
 #    the test command cargo finds it current, built by the FMUs' Windows half.
-# 2. The cross test program (c_tests/cross/check.c with c_tests/cross/hosted.c: the memo checks
+# 2. The cross test program (c_tests/cross/check.c and stack.c with c_tests/cross/hosted.c: the memo checks
 #    1-7 and 50,000 hashed cases) is linked with x86_64-w64-mingw32-gcc twice, against the
 #    static library and through the DLL's import library, run by wine64, and its output (CR
 #    LF line ends stripped) compared line for line with the same program on the host, against
@@ -64,11 +64,13 @@ cargo build --release --locked --quiet -p sunsafepoint-capi
 build_done=$SECONDS
 
 cflags=(-std=c99 -O2 -Wall -Wextra -Werror -ffp-contract=off -Iinclude)
-src=(c_tests/cross/check.c c_tests/cross/hosted.c)
+src=(c_tests/cross/check.c c_tests/cross/stack.c c_tests/cross/hosted.c)
 rm -rf "$out"
 mkdir -p "$out/host" "$out/static" "$out/dll" "$out/lib" "$out/fmu"
 gcc "${cflags[@]}" "${src[@]}" target/release/libsunsafepoint.a -o "$out/host/cross_check"
-"$out/host/cross_check" > "$out/host/out.txt" || fail "the host program failed"
+# The painted stack lines (c_tests/cross/stack.c) are each processor's own: left out.
+"$out/host/cross_check" > "$out/host/raw.txt" || fail "the host program failed"
+grep -v '^stack ' "$out/host/raw.txt" > "$out/host/out.txt"
 host_cases=$(grep -c '^[0-9]' "$out/host/out.txt" || true)
 
 mingw() { x86_64-w64-mingw32-gcc "${cflags[@]}" -static-libgcc "$@"; }
@@ -139,7 +141,7 @@ fi
 run_case() {
     local name=$1 what=$2 t=$SECONDS line memo
     (cd "$out/$name" && timeout 300 "$wine" cross_check.exe > raw.txt 2> run.txt) || true
-    tr -d '\r' < "$out/$name/raw.txt" > "$out/$name/out.txt"
+    tr -d '\r' < "$out/$name/raw.txt" | grep -v '^stack ' > "$out/$name/out.txt"
     memo=$(grep -c '^memo check .*: PASSED$' "$out/$name/out.txt" || true)
     if [ "$host_cases" -gt 0 ] && cmp -s "$out/$name/out.txt" "$out/host/out.txt"; then
         printf 'PASS x86_64-pc-windows-gnu %-38s memo checks %s/14 passed, %s cases bit-identical to x86-64 Linux [%d s]\n' \
