@@ -1,4 +1,4 @@
-// Chooses the code variant of the core's float toolbox (src/numerics.rs): how it takes square
+// Chooses the code variant of the core's float toolbox (src/numerics/): how it takes square
 // roots (`sqrt`), exact products (`two_product`) and tests finiteness (`all_finite`), from the
 // target and SUNSAFEPOINT_HARDWARE_MATH alone, so that one target and setting give one
 // object whichever way `core` was obtained:

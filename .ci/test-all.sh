@@ -169,7 +169,7 @@ stage_coverage() {
     packages_ready
     step "coverage: decisions that condition coverage cannot show to MC/DC, from the sources and the compiler's MIR (.ci/mcdc_decisions.py)"
     # The library's Rust: what goes into libsunsafepoint (unit-test modules are skipped).
-    local sources=(src/*.rs capi/src/*.rs capi/*/src/*.rs)
+    local sources=(src/*.rs src/numerics/*.rs capi/src/*.rs capi/*/src/*.rs)
     # The MIR of each crate of the library, with its spans: the core as the host builds it,
     # and once more with the code of every other variant compiled in (the unit-test build
     # holds both finiteness tests and Newton's square root; the flag adds the fused

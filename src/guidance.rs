@@ -45,8 +45,8 @@
 #![allow(non_snake_case)]
 
 use crate::numerics::{
-    all_finite, atan_of_ratio, both_non_negative_and_finite, cross_from_exact_products, cross_with_axis,
-    inverse_binade, largest_magnitude, length, norm_of_small, pi_minus, sqrt, unit_vector, NEAR_COLLINEAR_SQUARED,
+    all_finite, atan_of_ratio, cross_from_exact_products, cross_with_axis, inverse_binade, largest_magnitude, length,
+    norm_of_small, pi_minus, sqrt, unit_vector, NEAR_COLLINEAR_SQUARED,
 };
 use core::f64::consts::PI;
 use nalgebra::Vector3;
@@ -259,6 +259,25 @@ fn check_tuning(p: &Parameters) -> Result<(), ResetError> {
     } else {
         Err(ResetError::Parameter)
     }
+}
+
+/// Both `a` and `b` non-negative and finite (±0 included): the rule for the thresholds
+/// `minUnitMag` and `smallAngle`. Decided in the usual case from the high words alone: a
+/// double's high word is below that of +∞ exactly when the double is +0 or positive and
+/// finite, and the OR of two words is at least either. Only −0 and pairs of large values
+/// whose words OR to +∞'s or above take the comparison, which is the rule itself.
+#[inline(always)]
+fn both_non_negative_and_finite(a: f64, b: f64) -> bool {
+    let high_word = |x: f64| (x.to_bits() >> 32) as u32;
+    if (high_word(a) | high_word(b)) < high_word(f64::INFINITY) {
+        return true;
+    }
+    non_negative_and_finite(a) && non_negative_and_finite(b)
+}
+
+#[inline(always)]
+fn non_negative_and_finite(x: f64) -> bool {
+    (0.0..=f64::MAX).contains(&x)
 }
 
 /// Memo eqs. (8)-(9): ê180 = ŝc × b1 normalised, or ŝc × b2 where ŝc is close to b1.
@@ -604,6 +623,24 @@ mod tests {
             }
             let inside = direction * 0.75;
             assert_eq!(onto_principal_set(inside), inside);
+        }
+    }
+
+    /// The high-word test of the two thresholds decides exactly as the plain comparison of
+    /// each, on every pair of edge values: ±0, subnormals, powers of two up to the largest
+    /// (pairs whose high words OR to +∞'s), ±∞ and NaNs of both signs.
+    /// Verifies: SSP-POL-6
+    #[test]
+    fn thresholds_high_word_test_is_the_comparison() {
+        let mut values = vec![0.0, -0.0, f64::MIN_POSITIVE, 5e-324, f64::MAX, f64::INFINITY, f64::NAN, 1.0, 0.1];
+        values.extend((-1074..=1023).step_by(7).map(|e| 2f64.powi(e)));
+        values.extend([1.5e308, 8.98846567431158e307, 1.7976931348623155e308]);
+        let with_signs: Vec<f64> = values.iter().flat_map(|&x| [x, -x]).collect();
+        for &a in &with_signs {
+            for &b in &with_signs {
+                let rule = |x: f64| x.is_finite() && x >= 0.0;
+                assert_eq!(both_non_negative_and_finite(a, b), rule(a) && rule(b), "{a:e}, {b:e}");
+            }
         }
     }
 }

@@ -9,7 +9,7 @@
  *    counts the lines from the first marker's return to the second marker's entry
  *    (count_instructions.py). The updates come in a fixed order (branch by branch, input by
  *    input), so the n-th count is the n-th update.
- * 2. Stack: a second pass, without markers, paints BENCH_PAINT bytes below the stack pointer
+ * 2. Stack: a second pass, without markers, paints PAINT_BYTES bytes below the stack pointer
  *    with a pattern, calls the update and finds the deepest byte no longer holding the
  *    pattern: the bytes the call wrote below the caller's stack pointer (return address,
  *    saved registers, locals, callees').
@@ -21,6 +21,7 @@
 #include <stdint.h>
 
 #include "inputs.h"
+#include "paint.h"
 #include "platform.h"
 #include "sunsafepoint.h"
 
@@ -31,32 +32,11 @@
 void *memcpy(void *restrict dst, const void *restrict src, size_t n);
 void *memset(void *dst, int c, size_t n);
 
-#define BENCH_PAINT 4096u
-#define BENCH_PATTERN 0xa5a5a5a5u /* every byte 0xa5 */
-
 static volatile uint32_t marker_sink;
 
 /* The markers: distinct bodies, so that no pass of the compiler merges them. */
 __attribute__((noinline, noipa)) void bench_marker_begin(void) { marker_sink = 1u; }
 __attribute__((noinline, noipa)) void bench_marker_end(void) { marker_sink = 2u; }
-
-static inline uintptr_t stack_pointer(void) {
-    uintptr_t sp;
-#if defined(__arm__) || defined(__thumb__)
-    __asm__ volatile("mov %0, sp" : "=r"(sp));
-#elif defined(__powerpc__)
-    __asm__ volatile("mr %0, 1" : "=r"(sp));
-#elif defined(__riscv)
-    __asm__ volatile("mv %0, sp" : "=r"(sp));
-#elif defined(__sparc__)
-    __asm__ volatile("mov %%sp, %0" : "=r"(sp));
-#elif defined(__x86_64__)
-    __asm__ volatile("mov %%rsp, %0" : "=r"(sp));
-#else
-#error "no stack pointer access for this processor"
-#endif
-    return sp;
-}
 
 #ifdef BENCH_OURS
 static SunSafePointConfig config;
@@ -111,19 +91,10 @@ static inline __attribute__((always_inline)) void update(void) {
 /* One update with the stack below this frame painted first (word by word, to keep the
  * exec log short); the bytes it wrote below this function's stack pointer. */
 __attribute__((noinline)) static uint32_t painted_update(void) {
-    uintptr_t top = stack_pointer() & ~(uintptr_t)3;
-    volatile uint32_t *base = (volatile uint32_t *)(top - BENCH_PAINT);
-    volatile uint8_t *byte;
-    uint32_t k;
-    for (k = 0; k < BENCH_PAINT / 4u; k++) base[k] = BENCH_PATTERN;
+    uintptr_t top = stack_pointer();
+    paint_below(top);
     update();
-    for (k = 0; k < BENCH_PAINT / 4u && base[k] == BENCH_PATTERN; k++) {
-    }
-    for (byte = (volatile uint8_t *)&base[k]; byte < (volatile uint8_t *)&base[BENCH_PAINT / 4u] &&
-                                              *byte == (uint8_t)BENCH_PATTERN;
-         byte++) {
-    }
-    return (uint32_t)(top - (uintptr_t)byte);
+    return written_below(top);
 }
 
 /* ---- Output ---------------------------------------------------------------------------- */
@@ -199,7 +170,7 @@ int cross_test_main(long verbose_case) {
         put(BENCH_NAMES[b]);
         put(" ");
         put_dec(most);
-        if (most >= BENCH_PAINT - 64u) put(" (at least: the painted region was used up)");
+        if (most >= PAINT_BYTES - 64u) put(" (at least: the painted region was used up)");
         flush();
     }
     put("checksum ");

@@ -7,34 +7,10 @@
  * out (their values are the processor's). */
 #include <stdint.h>
 
+#include "paint.h"
 #include "platform.h"
 #include "stack.h"
 #include "sunsafepoint.h"
-
-#define PAINT_BYTES 4096u
-#define PATTERN 0xa5a5a5a5u /* every byte 0xa5 */
-
-static uintptr_t stack_pointer(void) {
-    uintptr_t sp;
-#if defined(__arm__) || defined(__thumb__)
-    __asm__ volatile("mov %0, sp" : "=r"(sp));
-#elif defined(__aarch64__)
-    __asm__ volatile("mov %0, sp" : "=r"(sp));
-#elif defined(__powerpc__)
-    __asm__ volatile("mr %0, 1" : "=r"(sp));
-#elif defined(__riscv)
-    __asm__ volatile("mv %0, sp" : "=r"(sp));
-#elif defined(__sparc__)
-    __asm__ volatile("mov %%sp, %0" : "=r"(sp));
-#elif defined(__x86_64__)
-    __asm__ volatile("mov %%rsp, %0" : "=r"(sp));
-#elif defined(__i386__)
-    __asm__ volatile("mov %%esp, %0" : "=r"(sp));
-#else
-#error "no stack pointer access for this processor"
-#endif
-    return sp;
-}
 
 enum call { RESET, UPDATE, UPDATE_NAV, STATUS_NAME, VERSION, CALLS };
 static const char *const CALL_NAMES[CALLS] = {"SunSafePoint_reset", "SunSafePoint_update", "SunSafePoint_updateNav",
@@ -51,11 +27,8 @@ static volatile int32_t sink;
 /* One call with the stack below this frame painted first; the bytes it wrote below this
  * function's stack pointer. */
 __attribute__((noinline)) static uint32_t painted_call(enum call which) {
-    uintptr_t top = stack_pointer() & ~(uintptr_t)3;
-    volatile uint32_t *base = (volatile uint32_t *)(top - PAINT_BYTES);
-    volatile uint8_t *byte;
-    uint32_t k;
-    for (k = 0; k < PAINT_BYTES / 4u; k++) base[k] = PATTERN;
+    uintptr_t top = stack_pointer();
+    paint_below(top);
     switch (which) {
     case RESET: sink = SunSafePoint_reset(config_argument, 0); break;
     case UPDATE: sink = SunSafePoint_update(config_argument, 0, &sun, &imu, &out); break;
@@ -63,12 +36,7 @@ __attribute__((noinline)) static uint32_t painted_call(enum call which) {
     case STATUS_NAME: sink = SunSafePoint_statusName(sink) != 0; break;
     default: sink = (int32_t)SunSafePoint_version(); break;
     }
-    for (k = 0; k < PAINT_BYTES / 4u && base[k] == PATTERN; k++) {
-    }
-    for (byte = (volatile uint8_t *)&base[k];
-         byte < (volatile uint8_t *)&base[PAINT_BYTES / 4u] && *byte == (uint8_t)PATTERN; byte++) {
-    }
-    return (uint32_t)(top - (uintptr_t)byte);
+    return written_below(top);
 }
 
 static uint32_t most[CALLS];
