@@ -95,7 +95,7 @@ const char *remedy(int32_t status) {
     case SUNSAFEPOINT_STATUS_INVALID_COMMANDED_AXIS:
         return "Reset after fixing sHatBdyCmd";
     case SUNSAFEPOINT_STATUS_INVALID_PARAMETER:
-        return "Reset after fixing minUnitMag or smallAngle";
+        return "fix minUnitMag or smallAngle (used from the next update on)";
     case SUNSAFEPOINT_STATUS_NONFINITE_BODY_RATE:
         return "check the rate source of imuInMsg";
     case SUNSAFEPOINT_STATUS_NONFINITE_OUTPUT:
