@@ -1,4 +1,4 @@
-# The cross check (check.c): the memo checks 1-7 and 50,000 hashed cases, without libm, then
+# The cross check (check.c): the policy checks and 50,000 hashed cases, without libm, then
 # each export's worst paths with the stack painted (stack.c). In a
 # host build the program is the reference; in a cross build it runs on the target, and with
 # SUNSAFEPOINT_CROSS_REFERENCE (the host program's output) the test cross.bit_identity

@@ -1,5 +1,5 @@
 # cross.bit_identity: runs the target's cross_check under the emulator and compares its
-# output with the host's line for line: every case's hash, the memo and policy checks and the
+# output with the host's line for line: every case's hash, the policy checks and the
 # summary; the lines of the painted stack (stack.c), the processor's own, are shown instead.
 #   cmake -DEMULATOR=<command, |-separated> -DPROGRAM=<cross_check> -DREFERENCE=<host output>
 #         -DOUTPUT=<target output> -P bit_identity.cmake
@@ -20,7 +20,6 @@ function(count_lines var regex lines)
   set(${var} ${_count} PARENT_SCOPE)
 endfunction()
 count_lines(_cases "^[0-9]" _host)
-count_lines(_memo "^memo check .*: PASSED$" _target)
 count_lines(_policy "^policy check .*: PASSED$" _target)
 count_lines(_policy_all "^policy check " _host)
 list(LENGTH _host _host_lines)
@@ -42,4 +41,4 @@ endif()
 foreach(_s IN LISTS _stack)
   message("${_s}")
 endforeach()
-message("memo checks ${_memo}/14 passed, policy checks ${_policy}/${_policy_all} passed, ${_cases} cases bit-identical to x86-64")
+message("policy checks ${_policy}/${_policy_all} passed, ${_cases} cases bit-identical to x86-64")

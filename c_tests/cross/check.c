@@ -1,15 +1,13 @@
 /* The cross test: one C program, built for the x86-64 host and for each target of
- * tests/cross/run.sh (c_tests/cross/CMakeLists.txt).
+ * tests/cross/run.sh (c_tests/cross/CMakeLists.txt). The memo's checks are c_tests/memo's
+ * programs, which CTest runs on every target beside this one.
  *
- * 1. The memo checks 1-7 (c_tests/memo/check*.c) through both update entry points, with the
- *    memo's 1e-12 absolute tolerance per component, without libm: the expected values are
- *    the memo's closed forms (tan(pi/8) = sqrt(2) - 1, by Newton's iteration here).
- * 2. The policy checks: a misaligned config, sun message or rate message, each alone and
+ * 1. The policy checks: a misaligned config, sun message or rate message, each alone and
  *    by each of 1 to 7 bytes, through both update entry points (and the config through
  *    reset), must be refused with SUNSAFEPOINT_STATUS_MISALIGNED_POINTER with nothing
  *    written; SunSafePoint_statusName must name each status as the header spells it and
  *    answer "SUNSAFEPOINT_STATUS_UNKNOWN" for values that are none. One line per check.
- * 3. A deterministic set of CASES cases, drawn with an integer PRNG (xorshift64): random
+ * 2. A deterministic set of CASES cases, drawn with an integer PRNG (xorshift64): random
  *    configs (edited in place after reset in some cases), sun headings and body rates from
  *    subnormal to near overflow, NaN, infinite and subnormal bit patterns, NULL pointers
  *    and a misaligned output message, both entry points, one to three updates per case.
@@ -19,10 +17,10 @@
  *    untouched, and a non-finite sun heading gave the no-sun guidance. cross.bit_identity
  *    (bit_identity.cmake) compares the target's lines with the host's: every bit must be
  *    the same.
- * 4. A summary of the cases: the status and branch counts (each must be non-zero, so the
+ * 3. A summary of the cases: the status and branch counts (each must be non-zero, so the
  *    set keeps covering every status and branch; the policy checks are not counted) and a
  *    hash of all case hashes.
- * 5. Each export's worst paths with the stack painted (stack.c): lines "stack ...", whose
+ * 4. Each export's worst paths with the stack painted (stack.c): lines "stack ...", whose
  *    values are the processor's, which cross.bit_identity leaves out.
  *
  * No libm, no libc maths: only integer operations and the four IEEE basic operations,
@@ -96,12 +94,6 @@ static double from_bits(uint64_t b) {
 
 static int is_finite(double x) { return (bits_of(x) & 0x7ff0000000000000ULL) != 0x7ff0000000000000ULL; }
 
-/* |a - b| <= tolerance, by comparison (false for NaN). */
-static int within(double a, double b, double tolerance) {
-    double d = a - b;
-    return d <= tolerance && -d <= tolerance;
-}
-
 #define FNV_OFFSET 0xcbf29ce484222325ULL
 #define FNV_PRIME 0x100000001b3ULL
 
@@ -158,7 +150,7 @@ static int same_output(const AttGuidMsgPayload *a, const AttGuidMsgPayload *b) {
            same_vec(a->omega_RN_B, b->omega_RN_B) && same_vec(a->domega_RN_B, b->domega_RN_B);
 }
 
-/* ---- The memo checks 1-7 ------------------------------------------------------------ */
+/* ---- Failures ----------------------------------------------------------------------- */
 
 static int failures;
 
@@ -175,67 +167,6 @@ static void fail(const char *what) {
     out_str(what);
     out_char('\n');
     failures++;
-}
-
-struct memo_case {
-    const char *name;
-    double sHatBdyCmd[3], s[3], omega_RN_B[3], sunAxisSpinRate;
-    double sigma[3], omega_RN[3]; /* expected; omega_BR_B = omega_BN_B - omega_RN_B */
-};
-
-static int memo_vector(const double got[3], const double want[3]) {
-    return within(got[0], want[0], 1e-12) && within(got[1], want[1], 1e-12) && within(got[2], want[2], 1e-12);
-}
-
-static void memo_checks(void) {
-    static const double omega_BN_B[3] = {0.01, 0.50, -0.20}; /* memo section 5 */
-    static const double zero[3] = {0.0, 0.0, 0.0};
-    double root2 = 1.5, t;
-    int i, wiring;
-    for (i = 0; i < 8; i++) root2 = 0.5 * (root2 + 2.0 / root2); /* Newton: sqrt(2) */
-    t = root2 - 1.0;                                             /* tan(pi/8) */
-    {
-        const struct memo_case cases[7] = {
-            {"1 nominal", {0, 0, 1}, {1, 0, 0}, {0, 0, 0.1}, 0.0, {0, -t, 0}, {0, 0, 0}},
-            {"2 no sun", {0, 0, 1}, {0.01, 0, 0}, {0, 0, 0.1}, 0.0, {0, 0, 0}, {0, 0, 0.1}},
-            {"3 aligned", {0, 0, 1}, {0, 0, 2}, {0, 0, 0.1}, 0.0, {0, 0, 0}, {0, 0, 0}},
-            {"4 opposed", {0, 0, 1}, {0, 0, -1}, {0, 0, 0.1}, 0.0, {0, 1, 0}, {0, 0, 0}},
-            {"5 opposed, b1", {1, 0, 0}, {-1, 0, 0}, {0, 0, 0.1}, 0.0, {0, 0, 1}, {0, 0, 0}},
-            {"6 no sun, no search", {0, 0, 1}, {0, 0, 0}, {0, 0, 0}, 0.0, {0, 0, 0}, {0, 0, 0}},
-            {"7 spin", {0, 0, 1}, {3, 0, 0}, {0, 0, 0.1}, 0.1, {0, -t, 0}, {0.1, 0, 0}},
-        };
-        for (i = 0; i < 7; i++) {
-            for (wiring = 0; wiring < 2; wiring++) {
-                const struct memo_case *m = &cases[i];
-                SunSafePointConfig config;
-                AttGuidMsgPayload got;
-                double omega_BR[3];
-                int32_t reset, status;
-                int k, ok;
-                memset(&config, 0, sizeof config);
-                memset(&got, 0, sizeof got);
-                for (k = 0; k < 3; k++) {
-                    config.sHatBdyCmd[k] = m->sHatBdyCmd[k];
-                    config.omega_RN_B[k] = m->omega_RN_B[k];
-                    omega_BR[k] = omega_BN_B[k] - m->omega_RN[k]; /* eqs. (5), (7) */
-                }
-                config.minUnitMag = 0.1;
-                config.smallAngle = 0.01 * 3.14159265358979323846 / 180.0;
-                config.sunAxisSpinRate = m->sunAxisSpinRate;
-                reset = SunSafePoint_reset(&config, 0);
-                status = update_from(&config, wiring, m->s, omega_BN_B, &got);
-                ok = reset == SUNSAFEPOINT_STATUS_OK && status == SUNSAFEPOINT_STATUS_OK &&
-                     memo_vector(got.sigma_BR, m->sigma) && memo_vector(got.omega_BR_B, omega_BR) &&
-                     memo_vector(got.omega_RN_B, m->omega_RN) && memo_vector(got.domega_RN_B, zero);
-                out_str("memo check ");
-                out_str(m->name);
-                out_str(wiring == 0 ? " (imu): " : " (nav): ");
-                out_str(ok ? "PASSED\n" : "FAILED\n");
-                if (!ok) failures++;
-            }
-        }
-    }
-    if (SunSafePoint_version() != SUNSAFEPOINT_VERSION) fail("SunSafePoint_version() != SUNSAFEPOINT_VERSION");
 }
 
 /* ---- The policy checks: misaligned inputs, status names ------------------------------
@@ -887,7 +818,7 @@ int cross_test_main(long verbose_case) {
     long index;
     int i;
 
-    memo_checks();
+    if (SunSafePoint_version() != SUNSAFEPOINT_VERSION) fail("SunSafePoint_version() != SUNSAFEPOINT_VERSION");
     policy_checks();
 
     for (index = 0; index < CASES; index++) {

@@ -19,7 +19,7 @@
 # and the Cortex-M4F's test board under toolchain files with link settings of their own
 # (tests/cross/boards.sh).
 # CTest runs there the memo and policy checks (memo.*, policy.*, both wirings) and
-# cross.bit_identity: c_tests/cross/check.c (the memo checks 1-7 and 50,000 hashed cases)
+# cross.bit_identity: c_tests/cross/check.c (the policy checks and 50,000 hashed cases)
 # compared line for line with the same program built for x86-64 (every case's status, output
 # message and config bit-identical; expected values are never stored). A link that fails
 # with an undefined reference to `sunsafepoint_panic_is_reachable` means a panic path is

@@ -11,11 +11,12 @@
 #    cmake/toolchains/x86_64-w64-mingw32.cmake (target/windows/dist/: sunsafepoint.dll, its
 #    import libraries libsunsafepoint.dll.a and sunsafepoint.dll.lib, libsunsafepoint.a); in
 #    the test command cargo finds it current, built by the FMUs' Windows half.
-# 2. The cross test program (c_tests/cross/check.c and stack.c with c_tests/cross/hosted.c: the memo checks
-#    1-7 and 50,000 hashed cases) is linked with x86_64-w64-mingw32-gcc twice, against the
-#    static library and through the DLL's import library, run by wine64, and its output (CR
+# 2. The cross test program (c_tests/cross/check.c and stack.c with c_tests/cross/hosted.c: the
+#    policy checks and 50,000 hashed cases) is linked with x86_64-w64-mingw32-gcc twice, against
+#    the static library and through the DLL's import library, run by wine64, and its output (CR
 #    LF line ends stripped) compared line for line with the same program on the host, against
-#    the host's `cargo build --release` library: every bit must be the same.
+#    the host's `cargo build --release` library: every bit must be the same. The memo's checks
+#    (c_tests/memo/check1..7, both wirings) run under wine64 against the static library.
 # 3. The DLL must export exactly the functions the header declares (as c_tests/abi/exports.cmake
 #    checks for the Linux shared library) and import nothing but KERNEL32.dll and msvcrt.dll;
 #    the import library sunsafepoint.dll.lib must give a program the same imports as libsunsafepoint.dll.a.
@@ -139,16 +140,14 @@ fi
 
 # run_case NAME WHAT: runs NAME/cross_check.exe under Wine and compares with the host.
 run_case() {
-    local name=$1 what=$2 t=$SECONDS line memo
+    local name=$1 what=$2 t=$SECONDS line
     (cd "$out/$name" && timeout 300 "$wine" cross_check.exe > raw.txt 2> run.txt) || true
     tr -d '\r' < "$out/$name/raw.txt" | grep -v '^stack ' > "$out/$name/out.txt"
-    memo=$(grep -c '^memo check .*: PASSED$' "$out/$name/out.txt" || true)
     if [ "$host_cases" -gt 0 ] && cmp -s "$out/$name/out.txt" "$out/host/out.txt"; then
-        printf 'PASS x86_64-pc-windows-gnu %-38s memo checks %s/14 passed, %s cases bit-identical to x86-64 Linux [%d s]\n' \
-            "$what" "$memo" "$host_cases" $((SECONDS - t))
+        printf 'PASS x86_64-pc-windows-gnu %-38s %s cases bit-identical to x86-64 Linux [%d s]\n' \
+            "$what" "$host_cases" $((SECONDS - t))
     else
-        fail "$(printf 'x86_64-pc-windows-gnu %-38s memo checks %s/14 passed, output differs from x86-64 Linux [%d s]' \
-            "$what" "$memo" $((SECONDS - t)))"
+        fail "$(printf 'x86_64-pc-windows-gnu %-38s output differs from x86-64 Linux [%d s]' "$what" $((SECONDS - t)))"
         line=$(diff "$out/$name/out.txt" "$out/host/out.txt" | head -3 | sed 's/^/    /' || true)
         echo "$line"
         tail -n 3 "$out/$name/run.txt" | sed 's/^/    wine: /'
@@ -156,6 +155,24 @@ run_case() {
 }
 run_case static "static (libsunsafepoint.a), wine64"
 run_case dll "DLL (libsunsafepoint.dll.a), wine64"
+
+# The memo's checks, the programs CTest runs on every other target, each through both wirings.
+t=$SECONDS
+passed=0
+mkdir -p "$out/memo"
+for source in c_tests/memo/check[1-7]_*.c; do
+    check=$(basename "$source" .c)
+    mingw -Wpedantic "$source" "$dist/libsunsafepoint.a" -o "$out/memo/$check.exe"
+    for wiring in imu nav; do
+        if (cd "$out/memo" && timeout 60 "$wine" "$check.exe" "$wiring" > "$check.$wiring.txt" 2>&1); then
+            passed=$((passed + 1))
+        else
+            fail "x86_64-pc-windows-gnu memo check $check ($wiring) failed under wine64 ($out/memo/$check.$wiring.txt)"
+        fi
+    done
+done
+[ "$passed" -ne 14 ] || printf 'PASS x86_64-pc-windows-gnu %-38s memo checks 14/14 passed (c_tests/memo) [%d s]\n' \
+    "static (libsunsafepoint.a), wine64" $((SECONDS - t))
 
 # ---- The FMUs -----------------------------------------------------------------------------
 if [ -n "$fmus" ]; then
