@@ -11,7 +11,9 @@
 #             (tests/rust_target/run.sh), then eleven other processors under QEMU
 #             (tests/cross/run.sh): per processor, CMake with its toolchain file and test
 #             board, the library's objects checked against the C compiler's, then CTest on the
-#             target (memo and policy checks, 50,000 cases bit-identical to x86-64), each
+#             target (memo and policy checks, 50,000 cases bit-identical to x86-64; on the
+#             five flight processors the same run traced: every branch direction of the
+#             library's object code taken both ways, or justified), each
 #             export's worst-case stack bounded from the object code; the
 #             boards under toolchains' own link settings, one install prefix for several
 #             processors, one object whichever way core is obtained, the bare-metal example

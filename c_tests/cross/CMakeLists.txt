@@ -38,3 +38,27 @@ elseif(SUNSAFEPOINT_CROSS_REFERENCE)
             -P "${CMAKE_CURRENT_SOURCE_DIR}/bit_identity.cmake")
   set_tests_properties(cross.bit_identity PROPERTIES TIMEOUT 600)
 endif()
+
+# cross.object_coverage (tests/cross/object_coverage.py): the cross check run again under
+# QEMU, traced: every branch direction and IT-conditional instruction of the library's code
+# taken both ways, or a row of tests/cross/object_coverage_exceptions.txt for this processor,
+# the value of SUNSAFEPOINT_OBJECT_COVERAGE (tests/cross/run.sh sets it on the flight
+# processors).
+set(SUNSAFEPOINT_OBJECT_COVERAGE "" CACHE STRING
+    "Processor name under which cross.object_coverage reads its justified exceptions (empty: no such test)")
+if(CMAKE_CROSSCOMPILING AND SUNSAFEPOINT_OBJECT_COVERAGE)
+  # Its path, not the imported target, which CTest would run under the emulator.
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  if(NOT SUNSAFEPOINT_BOARD_START_SOURCES)
+    # qemu-user loads a PIE where it likes; the trace's address filter needs the link's.
+    target_link_options(cross_check PRIVATE -no-pie)
+  endif()
+  string(REGEX REPLACE "objdump$" "" _tools "${CMAKE_OBJDUMP}")
+  add_test(NAME cross.object_coverage
+    COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/tests/cross/object_coverage.py"
+            --processor "${SUNSAFEPOINT_OBJECT_COVERAGE}" --tools "${_tools}" --map "$<TARGET_FILE:cross_check>.map"
+            --exceptions "${PROJECT_SOURCE_DIR}/tests/cross/object_coverage_exceptions.txt"
+            "$<TARGET_FILE:cross_check>" "$<TARGET_FILE:sunsafepoint::static>"
+            -- ${CMAKE_CROSSCOMPILING_EMULATOR} "$<TARGET_FILE:cross_check>")
+  set_tests_properties(cross.object_coverage PROPERTIES TIMEOUT 600)
+endif()

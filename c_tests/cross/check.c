@@ -7,7 +7,9 @@
  *    reset), must be refused with SUNSAFEPOINT_STATUS_MISALIGNED_POINTER with nothing
  *    written; SunSafePoint_statusName must name each status as the header spells it and
  *    answer "SUNSAFEPOINT_STATUS_UNKNOWN" for values that are none. One line per check.
- * 2. A deterministic set of CASES cases, drawn with an integer PRNG (xorshift64): random
+ * 2. Fixed headings, hashed (fixed_headings: what the cases are unlikely to draw).
+ * 3. A deterministic set of CASES cases (or the first N, as the object-code coverage
+ *    asks), drawn with an integer PRNG (xorshift64): random
  *    configs (edited in place after reset in some cases), sun headings and body rates from
  *    subnormal to near overflow, NaN, infinite and subnormal bit patterns, NULL pointers
  *    and a misaligned output message, both entry points, one to three updates per case.
@@ -17,10 +19,10 @@
  *    untouched, and a non-finite sun heading gave the no-sun guidance. cross.bit_identity
  *    (bit_identity.cmake) compares the target's lines with the host's: every bit must be
  *    the same.
- * 3. A summary of the cases: the status and branch counts (each must be non-zero, so the
+ * 4. A summary of the cases: the status and branch counts (each must be non-zero, so the
  *    set keeps covering every status and branch; the policy checks are not counted) and a
  *    hash of all case hashes.
- * 4. Each export's worst paths with the stack painted (stack.c): lines "stack ...", whose
+ * 5. Each export's worst paths with the stack painted (stack.c): lines "stack ...", whose
  *    values are the processor's, which cross.bit_identity leaves out.
  *
  * No libm, no libc maths: only integer operations and the four IEEE basic operations,
@@ -173,7 +175,8 @@ static void fail(const char *what) {
  *
  * What the random cases never draw, fixed here so that every image runs it: the refusal of
  * a misaligned config, sun message and rate message (the cases misalign only the output),
- * and the status names, unknown values included. Without them, those checks and the unknown
+ * every combination of NULL and misaligned pointers, and the status names, unknown values
+ * included. Without them, those checks and the unknown
  * name would be library code that no run on a target executes (the object-code coverage of
  * docs/verification.md, "Object code on the Cortex-M4F", reads this program's run there).
  *
@@ -295,6 +298,32 @@ static int misaligned_update_refused(int through_nav, int which, size_t offset) 
            same_bytes(&p, &before, sizeof p);
 }
 
+/* Whether an update through the entry point `through_nav` chooses, with its four pointers
+ * (config, sun message, rate message, output message) each usable, NULL or misaligned (one
+ * byte past a usable one) as `faults` says (two bits each, in argument order: 0 usable,
+ * 1 NULL, 2 misaligned), returned the status of the first at fault and changed nothing. */
+static int pointer_faults_refused(int through_nav, unsigned faults) {
+    struct policy_inputs p, before;
+    void *pointer[4];
+    int32_t expected = SUNSAFEPOINT_STATUS_OK, status;
+    int k;
+    if (!policy_inputs_prepare(&p)) return 0;
+    pointer[0] = &p.config;
+    pointer[1] = &p.in.sun;
+    pointer[2] = through_nav ? (void *)&p.in.nav : (void *)&p.in.imu;
+    pointer[3] = &p.out;
+    for (k = 0; k < 4; k++) {
+        unsigned fault = (faults >> (2 * k)) & 3u;
+        if (fault == 1u) pointer[k] = NULL;
+        if (fault == 2u) pointer[k] = (unsigned char *)pointer[k] + 1;
+        if (expected == SUNSAFEPOINT_STATUS_OK && fault != 0u)
+            expected = fault == 1u ? SUNSAFEPOINT_STATUS_NULL_POINTER : SUNSAFEPOINT_STATUS_MISALIGNED_POINTER;
+    }
+    memcpy(&before, &p, sizeof p);
+    status = update_call(pointer[0], through_nav, pointer[1], pointer[2], pointer[2], pointer[3]);
+    return status == expected && same_bytes(&p, &before, sizeof p);
+}
+
 /* Whether a reset of a misplaced copy of `config` returned
  * SUNSAFEPOINT_STATUS_MISALIGNED_POINTER and wrote nothing, for each offset 1 to 7 that
  * misaligns it, where
@@ -349,6 +378,17 @@ static void policy_checks(void) {
         }
     }
 
+    /* Every combination of usable, NULL and misaligned pointers but all usable: 80 a call. */
+    for (through_nav = 0; through_nav < 2; through_nav++) {
+        unsigned faults;
+        ok = 1;
+        for (faults = 1; faults < 256; faults++) {
+            if ((faults & 0x55u & (faults >> 1)) == 0u) ok &= pointer_faults_refused(through_nav, faults);
+        }
+        policy_result(through_nav ? "SunSafePoint_updateNav" : "SunSafePoint_update",
+                      "each combination of NULL and misaligned pointers", ok);
+    }
+
     /* A reset that would succeed (and write the normalised axis, eHat180_B, resetState) and
      * one that would fail (and clear resetState). */
     memset(&config, 0, sizeof config);
@@ -374,6 +414,38 @@ static void policy_checks(void) {
     policy_result("SunSafePoint_statusName", "values that are no status", ok);
 }
 
+/* ---- Fixed headings ------------------------------------------------------------------
+ *
+ * Headings the random cases are unlikely to draw, each with what it exercises, hashed like
+ * a case (the line "heading N HASH"), so that each processor's bits are compared with the
+ * host's there too:
+ * 0. s = (1.5, b, 0) with |s|² = 2.25 + b², whose square root by Newton's iteration on the
+ *    fused multiply-add (newton_sqrt, the PowerPC's) rounds one double low before the
+ *    correction to the neighbour above; found by searching such sums. */
+static void fixed_headings(void) {
+    static const uint64_t headings[][3] = {
+        {0x3ff8000000000000ULL, 0x3fe5f483ca55f82cULL, 0},
+    };
+    size_t i;
+    for (i = 0; i < sizeof headings / sizeof headings[0]; i++) {
+        struct policy_inputs p;
+        double s[3], omega_BN_B[3] = {0.01, 0.50, -0.20};
+        int k;
+        int32_t status;
+        uint64_t h = FNV_OFFSET;
+        for (k = 0; k < 3; k++) s[k] = from_bits(headings[i][k]);
+        if (!policy_inputs_prepare(&p)) fail("fixed headings: the reset failed");
+        status = update_from(&p.config, 0, s, omega_BN_B, &p.out);
+        h = hash_u64(h, (uint64_t)(uint32_t)status);
+        h = hash_output(h, &p.out);
+        out_str("heading ");
+        out_dec((uint32_t)i);
+        out_char(' ');
+        out_hex(h);
+        out_char('\n');
+    }
+}
+
 /* ---- The PRNG and what it draws (each draw in a statement of its own) --------------- */
 
 static uint64_t rng_state = 0x5d5b1f0a2c8e4b67ULL;
@@ -394,13 +466,13 @@ static uint32_t below(uint32_t n) {
 }
 
 /* Uniform in [0, 1), 53 random bits. */
-static double unit(void) {
+static double uniform01(void) {
     uint64_t r = next64();
     return (double)(r >> 11) * (1.0 / 9007199254740992.0);
 }
 
 static double signed_unit(void) {
-    double u = unit();
+    double u = uniform01();
     return 2.0 * u - 1.0;
 }
 
@@ -479,7 +551,7 @@ static void random_vector(double v[3], double moderate) {
     } else if (kind < 77) {
         for (i = 0; i < 3; i++) v[i] = any_scale(-1074, -1023); /* subnormal */
     } else if (kind < 84) {
-        double huge = from_bits(0x7fefffffffffffffULL) * (0.5 + 0.5 * unit());
+        double huge = from_bits(0x7fefffffffffffffULL) * (0.5 + 0.5 * uniform01());
         for (i = 0; i < 3; i++) v[i] = with_random_sign(huge);
     } else if (kind < 88) {
         for (i = 0; i < 3; i++) v[i] = special_finite();
@@ -494,7 +566,7 @@ static void random_vector(double v[3], double moderate) {
 /* A threshold: mostly ordinary, sometimes negative, huge, subnormal or not finite. */
 static double random_threshold(double ordinary) {
     uint32_t kind = below(100);
-    double u = unit();
+    double u = uniform01();
     if (kind < 30) return 0.0;
     if (kind < 70) return u * ordinary;
     if (kind < 78) return in_binade((int)below(2098) - 1074);
@@ -509,7 +581,7 @@ static double random_rate(void) {
     if (kind < 40) return 0.0;
     if (kind < 82) return signed_unit() * 0.2;
     if (kind < 92) return any_scale(-1074, 1023);
-    if (kind < 98) return with_random_sign(from_bits(0x7fefffffffffffffULL) * (0.5 + 0.5 * unit()));
+    if (kind < 98) return with_random_sign(from_bits(0x7fefffffffffffffULL) * (0.5 + 0.5 * uniform01()));
     return special();
 }
 
@@ -592,7 +664,7 @@ static void random_config(SunSafePointConfig *c) {
     } else if (kind < 72) {
         scale_vec(c->sHatBdyCmd, any_scale(-1074, 1023));
     } else if (kind < 78) { /* norms about 0.1 */
-        scale_vec(c->sHatBdyCmd, 0.04 + 0.08 * unit());
+        scale_vec(c->sHatBdyCmd, 0.04 + 0.08 * uniform01());
     } else if (kind < 81) {
         c->sHatBdyCmd[below(3)] = special();
     } else if (kind < 85) {
@@ -606,7 +678,7 @@ static void random_config(SunSafePointConfig *c) {
      * keep; sunAngleErr starts negative, so that an update that sets it shows. */
     for (i = 0; i < 3; i++) c->eHat180_B[i] = from_bits(next64());
     for (i = 0; i < 3; i++) c->sunMnvrVec[i] = signed_unit();
-    c->sunAngleErr = -1.0 - unit();
+    c->sunAngleErr = -1.0 - uniform01();
     c->resetState = (uint32_t)next64();
 }
 
@@ -645,9 +717,9 @@ static void random_sun(double s[3], const SunSafePointConfig *c, int reset_ok) {
     } else if (kind < 34) {
         scale_vec(s, any_scale(-1074, 1023));
     } else if (kind < 40) { /* shorter than an ordinary minUnitMag */
-        scale_vec(s, 0.5 * unit() * (is_finite(c->minUnitMag) ? c->minUnitMag : 0.1));
+        scale_vec(s, 0.5 * uniform01() * (is_finite(c->minUnitMag) ? c->minUnitMag : 0.1));
     } else if (kind < 58) { /* near +sHatBdyCmd or near -sHatBdyCmd */
-        double along = kind < 49 ? m : -m, across = m * pow2(-(int)below(60)) * unit();
+        double along = kind < 49 ? m : -m, across = m * pow2(-(int)below(60)) * uniform01();
         for (i = 0; i < 3; i++) s[i] = c->sHatBdyCmd[i] * along + s[i] * across;
     } else if (kind < 66) { /* exactly along +sHatBdyCmd or -sHatBdyCmd, any scale */
         double along = kind < 62 ? pow2((int)below(2098) - 1074) : -pow2((int)below(2098) - 1074);
@@ -813,15 +885,29 @@ static uint64_t run_case(long index) {
     return h;
 }
 
-int cross_test_main(long verbose_case) {
+/* A decimal integer, optionally negative (no C library on bare metal). */
+static long parse_long(const char *text) {
+    long value = 0, sign = 1;
+    if (*text == '-') {
+        sign = -1;
+        text++;
+    }
+    for (; *text >= '0' && *text <= '9'; text++) value = value * 10 + (*text - '0');
+    return sign * value;
+}
+
+int cross_test_main(int argc, char **argv) {
+    long verbose_case = argc > 1 ? parse_long(argv[1]) : -1;
+    long cases = argc > 2 ? parse_long(argv[2]) : CASES;
     uint64_t all = FNV_OFFSET;
     long index;
     int i;
 
     if (SunSafePoint_version() != SUNSAFEPOINT_VERSION) fail("SunSafePoint_version() != SUNSAFEPOINT_VERSION");
     policy_checks();
+    fixed_headings();
 
-    for (index = 0; index < CASES; index++) {
+    for (index = 0; index < cases; index++) {
         uint64_t h;
         tracing = index == verbose_case;
         if (tracing) {

@@ -2,6 +2,8 @@
  * board's start code (c_tests/boards/leon3/start.c, leon3.ld): output through the APBUART.
  * Linked -nostdlib -ffreestanding: the library archive's compiler builtins provide memcpy
  * and the 64-bit integer routines. */
+#include <stddef.h>
+
 #include "apbuart.h"
 #include "platform.h"
 
@@ -12,4 +14,4 @@ void platform_write(const char *text) {
 void platform_write_decimal(double x) { (void)x; }
 
 /* Called by the start code, which prints the status as the run's last line. */
-int main(void) { return cross_test_main(-1) == 0 ? 0 : 1; }
+int main(void) { return cross_test_main(0, NULL) == 0 ? 0 : 1; }

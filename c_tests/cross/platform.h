@@ -13,8 +13,9 @@ void platform_write(const char *text);
  * first case a target gets wrong. */
 void platform_write_decimal(double x);
 
-/* Runs the memo checks and the cases; returns the number of failures. With verbose_case >=
- * 0, it also dumps that case's inputs and outputs. */
-int cross_test_main(long verbose_case);
+/* Runs the policy checks and the cases; returns the number of failures. The command line is
+ * `cross_check [CASE [N]]`: with CASE >= 0 it also dumps that case's inputs and outputs; with
+ * N it runs the first N cases only (the object-code coverage's single-step trace). */
+int cross_test_main(int argc, char **argv);
 
 #endif

@@ -62,9 +62,10 @@ fn fused_multiply_add(a: f64, b: f64, c: f64) -> f64 {
 /// Three Newton steps for 1/√x from a first guess within 3.5 % leave it within 4e-11; one
 /// more step on √x itself, g + (x − g²)/(2√x) with g = x/√x, puts its exact value within
 /// 3e-21 relative of √x, so y, that value rounded, is at most one double away from the
-/// correctly rounded root, which `nearest_root` picks.
+/// correctly rounded root, which `nearest_root` picks. Never inlined: one copy, whose rare
+/// outcomes (the fallback, a neighbour picked) the calls of every site exercise together.
 #[cfg(any(test, sunsafepoint_fma_sqrt))]
-#[inline(always)]
+#[inline(never)]
 fn newton_sqrt(x: f64) -> f64 {
     let high = (x.to_bits() >> 32) as u32;
     if high.wrapping_sub(NEWTON_SQRT_MIN_HIGH) >= NEWTON_SQRT_MAX_HIGH - NEWTON_SQRT_MIN_HIGH {

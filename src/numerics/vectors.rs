@@ -31,13 +31,15 @@ pub(crate) fn unit_vector(v: &Vector3<f64>, norm: f64) -> Vector3<f64> {
     }
 }
 
-/// 2^−e for `largest` in [2^e, 2^(e+1)): the power of two that brings a vector's largest
-/// component magnitude into [1, 2), read off the exponent bits. The two ends of the range
-/// are clamped, harmlessly: the largest normal binade lands in [2, 4), and subnormal or
-/// zero magnitudes are multiplied by 2^1023.
+/// 2^−e for a finite `largest` in [2^e, 2^(e+1)): the power of two that brings a vector's
+/// largest component magnitude into [1, 2), read off the exponent bits. The two ends of the
+/// range are clamped, harmlessly: the largest normal binade lands in [2, 4), and subnormal
+/// or zero magnitudes are multiplied by 2^1023. Without a branch: for a finite `largest`
+/// the biased exponent is at most 2046, so only 2046 − 2046 = 0 needs raising to 1 (2^−1022).
 pub(crate) fn inverse_binade(largest: f64) -> f64 {
-    let biased_exponent = (largest.to_bits() >> 52) & 0x7ff;
-    f64::from_bits(2046u64.saturating_sub(biased_exponent).clamp(1, 2046) << 52)
+    let biased_exponent = ((largest.to_bits() >> 52) as u32) & 0x7ff;
+    let power = 2046u32.wrapping_sub(biased_exponent);
+    f64::from_bits(u64::from(power + (power.wrapping_sub(1) >> 31)) << 52)
 }
 
 /// The largest component magnitude of a finite vector (a plain comparison, as NaN needs

@@ -21,7 +21,10 @@
 # CTest runs there the memo and policy checks (memo.*, policy.*, both wirings) and
 # cross.bit_identity: c_tests/cross/check.c (the policy checks and 50,000 hashed cases)
 # compared line for line with the same program built for x86-64 (every case's status, output
-# message and config bit-identical; expected values are never stored). A link that fails
+# message and config bit-identical; expected values are never stored); on the five flight
+# processors (m4f, m7, ppc, leon3, riscv64) also cross.object_coverage: the same program's
+# run traced, every branch direction of the library's code taken both ways or justified in
+# tests/cross/object_coverage_exceptions.txt (tests/cross/object_coverage.py). A link that fails
 # with an undefined reference to `sunsafepoint_panic_is_reachable` means a panic path is
 # reachable from an exported function (capi/runtime). Then, per processor, the derived Rust
 # target, that the update uses the processor's square root and fused multiply-add where
@@ -71,8 +74,13 @@ else
 fi
 
 # ---- Configure every processor, then build in the two lanes --------------------------------
+# The flight processors also run cross.object_coverage (tests/cross/object_coverage.py).
+flight=" m4f m7 ppc leon3 riscv64 "
 for name in "${names[@]}"; do
-    configure_cross "$name" "$builds/$name" "$out/$name-configure.log" -DSUNSAFEPOINT_CROSS_REFERENCE="$PWD/$out/host.txt"
+    coverage_arg=()
+    [[ "$flight" != *" $name "* ]] || coverage_arg=(-DSUNSAFEPOINT_OBJECT_COVERAGE="$name")
+    configure_cross "$name" "$builds/$name" "$out/$name-configure.log" -DSUNSAFEPOINT_CROSS_REFERENCE="$PWD/$out/host.txt" \
+        "${coverage_arg[@]}"
 done
 # The libraries of the checks below the processors', built in the same lanes: x86-64 with
 # the FMA extension, with core installed and built from source (one object whichever way
@@ -156,6 +164,7 @@ link_only() {
 # there (c_tests/cross/stack.c, in CTEST_LOG), which must be within it.
 stack_rows=()
 painted_rows=()
+coverage_rows=()
 stack_bound() {
     local name=$1 bounds export bound painted worst painted_cells=""
     if python3 tests/cross/stack_bound.py "$2" "$3" "$(cross_library "$name")" > "$out/$name-stack.txt" 2>&1; then
@@ -214,6 +223,12 @@ for name in "${names[@]}"; do
     [ -n "$objects" ] || failed=1
     echo "    cross.bit_identity: $(grep -h -m1 -E 'cases bit-identical|differs from the host' \
         "$builds/$name/Testing/Temporary/LastTest.log" || echo "no result")"
+    if [[ "$flight" == *" $name "* ]]; then
+        summary=$(grep -h -m1 -E '^[0-9]+ functions of the library' "$builds/$name/Testing/Temporary/LastTest.log" || true)
+        echo "    cross.object_coverage: ${summary:-no result}"
+        # A row of docs/verification.md's table of the object code's coverage.
+        coverage_rows+=("| $name | $(sed -E 's/^([0-9]+) functions.*, ([0-9]+) of ([0-9]+) instructions executed; .* both ways ([0-9]+) of ([0-9]+), .* skipped ([0-9]+) of ([0-9]+); .*: impossible ([0-9]+), open ([0-9]+)\)$/\1 | \2 of \3 | \4 of \5 | \6 of \7 | \8 \/ \9/' <<< "$summary") |")
+    fi
     if [ "$result" = FAIL ]; then
         grep -E "^FAIL|Failed|\*\*\*" "$out/$name-ctest.log" | head -8 | sed 's/^/    /' || true
         # The first case that differs, as the host computes it (inputs, expected outputs).
@@ -256,6 +271,17 @@ else
     failed=1
     echo "FAIL docs/targets.md: the worst-case stack table is not this run's ($out/stack_bounds.diff); this run's:"
     sed 's/^/    /' "$out/stack_bounds.md"
+fi
+
+# ---- The object code's coverage table of docs/verification.md is this run's ---------------
+printf '%s\n' "${coverage_rows[@]}" > "$out/object_coverage.md"
+if diff -u <(sed -n '/^### Object code on the flight processors/,/^## /p' docs/verification.md | grep '^| [a-z0-9]* | [0-9]') \
+    "$out/object_coverage.md" > "$out/object_coverage.diff"; then
+    echo "PASS docs/verification.md: the object code's coverage table is this run's (${#coverage_rows[@]} processors)"
+else
+    failed=1
+    echo "FAIL docs/verification.md: the object code's coverage table is not this run's ($out/object_coverage.diff); this run's:"
+    sed 's/^/    /' "$out/object_coverage.md"
 fi
 
 # The README's stack column: the bound of SunSafePoint_update on each flight processor.

@@ -4,6 +4,7 @@
 # by QEMU's generic loader (c_tests/boards/leon3/runtime.c reads it there); the program's
 # output comes from the APBUART, and its last line, "exit status N" (start.c), becomes this
 # script's exit status and is not passed on. No such line (a trap, a hang cut short): 1.
+# SUNSAFEPOINT_QEMU_OPTIONS, if set, adds options (the object-code coverage's trace).
 # Usage: qemu.sh ADDRESS PROGRAM [ARG...]
 set -euo pipefail
 address=$1 program=$2
@@ -12,7 +13,8 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 args=("$(basename "$program")" "$@")
 printf '%s\0' "${args[*]}" > "$work/command_line"
-qemu-system-sparc -M leon3_generic -display none -monitor none -serial "file:$work/out" \
+# shellcheck disable=SC2086 # options, word by word
+qemu-system-sparc ${SUNSAFEPOINT_QEMU_OPTIONS:-} -M leon3_generic -display none -monitor none -serial "file:$work/out" \
     -device "loader,file=$work/command_line,addr=$address,force-raw=on" -kernel "$program" > "$work/qemu" 2>&1 || true
 status=$(tail -n 1 "$work/out" | sed -n 's/^exit status \(-\{0,1\}[0-9][0-9]*\)$/\1/p')
 if [ -z "$status" ]; then

@@ -102,15 +102,12 @@ fn update_status(error: UpdateError) -> i32 {
 }
 
 /// `SUNSAFEPOINT_STATUS_NULL_POINTER` for NULL, `SUNSAFEPOINT_STATUS_MISALIGNED_POINTER` for
-/// a pointer not aligned to its type, `SUNSAFEPOINT_STATUS_OK` for one that may be read.
+/// a pointer not aligned to its type, `SUNSAFEPOINT_STATUS_OK` (0) for one that may be read.
+/// A sum, not a choice: NULL is aligned, so at most one term is non-zero, and no branch
+/// asks whether a misaligned pointer is NULL, which it never is.
 fn pointer_status<T>(ptr: *const T) -> i32 {
-    if ptr.is_null() {
-        SUNSAFEPOINT_STATUS_NULL_POINTER
-    } else if ptr.is_aligned() {
-        SUNSAFEPOINT_STATUS_OK
-    } else {
-        SUNSAFEPOINT_STATUS_MISALIGNED_POINTER
-    }
+    i32::from(ptr.is_null()) * SUNSAFEPOINT_STATUS_NULL_POINTER
+        + i32::from(!ptr.is_aligned()) * SUNSAFEPOINT_STATUS_MISALIGNED_POINTER
 }
 
 /// Validates the parameters, normalises `sHatBdyCmd` in place and computes `eHat180_B`
