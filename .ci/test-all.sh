@@ -22,7 +22,8 @@
 #   python    the Basilisk extension built and installed, then pytest: Basilisk 2.12.1 and
 #             exact arithmetic as oracles, the extension, the FMUs, the requirements trace
 #   coverage  regions, lines, branches and conditions of src/ and capi/*/src/ by the Rust
-#             tests: rustc's -C instrument-coverage -Zcoverage-options=condition, Debian's
+#             tests, built by the cross builds' compiler (Debian's rustc): -C
+#             instrument-coverage -Zcoverage-options=condition, Debian's
 #             llvm-profdata-22 and llvm-cov-22 (100 %, exceptions justified in
 #             docs/verification.md; the per-file table by .ci/structural_coverage.py), after
 #             the check that every decision is shown to MC/DC, from the sources and rustc's
@@ -176,18 +177,22 @@ stage_coverage() {
     # and once more with the code of every other variant compiled in (the unit-test build
     # holds both finiteness tests and Newton's square root; the flag adds the fused
     # multiply-add's path of the exact product).
+    # The compiler is the cross builds' (tests/cross/debian_rust.sh): Debian's rustc and cargo,
+    # in target directories of their own.
+    local flight_cargo=(env RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 /usr/bin/cargo)
     local mir=target/mir
     mkdir -p "$mir"
     local emit=(--emit="mir=$PWD/$mir/CRATE.mir" -Zmir-include-spans=on)
-    RUSTC_BOOTSTRAP=1 cargo rustc --locked --quiet -p sunsafepoint --lib -- "${emit[@]/CRATE/core}"
-    RUSTC_BOOTSTRAP=1 cargo rustc --locked --quiet -p sunsafepoint --lib --profile test -- "${emit[@]/CRATE/core-variants}" \
+    local mir_cargo=("${flight_cargo[@]}" rustc --locked --quiet --target-dir "$PWD/$mir/build")
+    "${mir_cargo[@]}" -p sunsafepoint --lib -- "${emit[@]/CRATE/core}"
+    "${mir_cargo[@]}" -p sunsafepoint --lib --profile test -- "${emit[@]/CRATE/core-variants}" \
         --cfg sunsafepoint_hardware_fma
-    RUSTC_BOOTSTRAP=1 cargo rustc --locked --quiet -p sunsafepoint-ffi --lib -- "${emit[@]/CRATE/ffi}"
-    RUSTC_BOOTSTRAP=1 cargo rustc --locked --quiet -p sunsafepoint-c-runtime --lib -- "${emit[@]/CRATE/runtime}"
+    "${mir_cargo[@]}" -p sunsafepoint-ffi --lib -- "${emit[@]/CRATE/ffi}"
+    "${mir_cargo[@]}" -p sunsafepoint-c-runtime --lib -- "${emit[@]/CRATE/runtime}"
     python3 .ci/mcdc_decisions.py docs/verification.md "${sources[@]}" --mir "$mir"/*.mir
     step "coverage: regions, lines, branches and conditions of src/ and capi/*/src/ by the Rust tests (-C instrument-coverage -Zcoverage-options=condition, llvm-cov; 100 % required)"
     # rustc's source-based coverage, read with Debian's LLVM tools of rustc's LLVM major
-    # (rustc 1.95: LLVM 22; llvm-22 22.1.x reads its profiles). -Zcoverage-options=condition
+    # (Debian's rustc 1.96: LLVM 22; llvm-22 22.1.x reads its profiles). -Zcoverage-options=condition
     # (RUSTC_BOOTSTRAP: a -Z option on stable) makes every operand of && and || a branch
     # region of its own, beside those of if, while and match guards.
     install_missing llvm-22
@@ -198,13 +203,13 @@ stage_coverage() {
     # scripts and proc-macros are instrumented too; their profiles go to the same folder (not
     # into the source tree) and match no function of the test executables.
     local dir="$PWD/target/coverage"
-    local cargo_test=(cargo test --locked --tests --target-dir "$dir")
+    local cargo_test=("${flight_cargo[@]}" test --locked --tests --target-dir "$dir")
     rm -rf "$dir/profraw"
     mkdir -p "$dir/profraw"
     # --cfg sunsafepoint_hardware_fma compiles in the one decision of a code variant the host
     # does not ship (the exact product's test for the fused multiply-add, which core computes
     # in software here, bit for bit as the instruction does); the split stays in use below it.
-    export RUSTC_BOOTSTRAP=1 RUSTFLAGS="-C instrument-coverage -Zcoverage-options=condition --cfg sunsafepoint_hardware_fma" \
+    export RUSTFLAGS="-C instrument-coverage -Zcoverage-options=condition --cfg sunsafepoint_hardware_fma" \
         LLVM_PROFILE_FILE="$dir/profraw/%m-%p.profraw"
     # The test executables, for llvm-cov's -object.
     "${cargo_test[@]}" --no-run --quiet --message-format=json-render-diagnostics > "$dir/build.json"
@@ -216,7 +221,7 @@ for line in open(sys.argv[1]):
         print(m["executable"])' "$dir/build.json")
     [ ${#objects[@]} -gt 0 ] || { echo "coverage: cargo named no test executable" >&2; return 1; }
     "${cargo_test[@]}" --quiet -- --skip memo_checks_pass_when_called_from_c
-    unset RUSTC_BOOTSTRAP RUSTFLAGS LLVM_PROFILE_FILE
+    unset RUSTFLAGS LLVM_PROFILE_FILE
     llvm-profdata-22 merge --sparse "$dir"/profraw/*.profraw -o "$dir/tests.profdata"
     local others=("${objects[@]:1}")
     local report=(--instr-profile="$dir/tests.profdata" "${objects[0]}" "${others[@]/#/-object=}" "${sources[@]}")
